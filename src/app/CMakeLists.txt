@@ -1,0 +1,12 @@
+# The single `gliders` executable: one file per subcommand (cmd_*.cpp), registered in main.cpp.
+file(GLOB app_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+add_executable(gliders ${app_sources})
+target_include_directories(gliders PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gliders PRIVATE CLI11::CLI11 fmt::fmt gliders_warnings)
+foreach(lib gliders_core gliders_sim gliders_server gliders_log gliders_agent gliders_tournament)
+  if(TARGET ${lib})
+    target_link_libraries(gliders PRIVATE ${lib})
+  endif()
+endforeach()
+# Put the binary at a fixed, documented place: build/<config>/gliders.
+set_target_properties(gliders PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

@@ -1,0 +1,14 @@
+#pragma once
+// Each subcommand lives in its own cmd_<name>.cpp and registers itself on the CLI11 app.
+// A registration returns the callback to run when its subcommand is chosen; the callback
+// returns the process exit code.
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace gliders::app {
+
+using Run = std::function<int()>;
+
+// Add new subcommands here and in main.cpp's table.
+
+}  // namespace gliders::app
