@@ -52,14 +52,14 @@ get_filename_component(GLIDERS_DEFAULT_FIXTURES "${CMAKE_SOURCE_DIR}/../shared/f
 set(GLIDERS_FIXTURES "${GLIDERS_DEFAULT_FIXTURES}" CACHE PATH "Recorded rcssserver fixtures")
 
 # Each module owns a directory under src/ with its own CMakeLists.txt; tests live in tests/<module>.
-foreach(module core sim server log agent tournament app)
+foreach(module core sim log view server agent tournament app)
   if(EXISTS "${CMAKE_SOURCE_DIR}/src/${module}/CMakeLists.txt")
     add_subdirectory(src/${module})
   endif()
 endforeach()
 
 if(GLIDERS_TESTS)
-  foreach(module core sim server log agent tournament app e2e)
+  foreach(module core sim log view server agent tournament app e2e)
     if(EXISTS "${CMAKE_SOURCE_DIR}/tests/${module}/CMakeLists.txt")
       add_subdirectory(tests/${module})
     endif()

@@ -1,0 +1,12 @@
+# One test executable per *_test.cpp, so that work on one part never blocks another's tests.
+file(GLOB sim_test_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+foreach(test_file ${sim_test_files})
+  get_filename_component(name ${test_file} NAME_WE)
+  add_executable(sim_${name} ${test_file})
+  target_link_libraries(sim_${name} PRIVATE gliders_sim GTest::gtest_main GTest::gmock rapidcheck gliders_warnings)
+  if(TARGET gliders_log)
+    target_link_libraries(sim_${name} PRIVATE gliders_log)
+  endif()
+  target_compile_definitions(sim_${name} PRIVATE GLIDERS_FIXTURES="${GLIDERS_FIXTURES}")
+  gtest_discover_tests(sim_${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endforeach()
