@@ -1,5 +1,8 @@
 # One test executable per *_test.cpp, so that work on one part never blocks another's tests.
 file(GLOB sim_test_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+if(NOT TARGET gliders_sim)
+  return()
+endif()
 foreach(test_file ${sim_test_files})
   get_filename_component(name ${test_file} NAME_WE)
   add_executable(sim_${name} ${test_file})
