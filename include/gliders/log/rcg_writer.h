@@ -1,0 +1,26 @@
+#pragma once
+// Writing game logs in the real server's rcg v6 text format (spec §10.1), so that a log our
+// simulator writes is read by every rcssserver tool, and a v6 log read by read_rcg() writes
+// back byte for byte.
+#include <string>
+
+#include "gliders/core/error.h"
+#include "gliders/log/rcg.h"
+
+namespace gliders::log {
+
+/// The v6 text of `game`: "ULG6\n", the parameter records (their `raw` text, or rebuilt from
+/// `values` when raw is empty or not S-expression text), then the records in `game.order`
+/// (or, when `order` is empty, playmode/team/show/msg merged by cycle in the server's order).
+std::string write_rcg_v6_text(const Game& game);
+
+/// One show record line without the newline ("(show 1 ((b) 0 0 0 0) ((l 1) ...) ...)").
+std::string format_show_v6(const Frame& frame);
+std::string format_playmode(const PlayModeRecord& r);
+std::string format_team(const TeamRecord& r);
+std::string format_msg(const MsgRecord& r);
+
+/// Writes the v6 text to `path`, gzip-compressed when `gzip` is true.
+Result<void> write_rcg(const Game& game, const std::string& path, bool gzip = false);
+
+}  // namespace gliders::log
