@@ -1,0 +1,96 @@
+#pragma once
+// gliders_view: the HTTP server behind `gliders view`. It serves the HTML5 player (web/), lists
+// the replays and rcg logs below one directory and hands out replays, converting rcg logs on
+// demand into a cache directory. Nothing outside that directory is ever read on a client's
+// behalf: every requested path is resolved and checked (see resolve_inside).
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gliders/core/error.h"
+
+namespace gliders::view {
+
+namespace fs = std::filesystem;
+
+/// What a file under the served directory is, judged by its name.
+enum class FileKind { Other, Replay, Rcg };
+
+/// `*.rcg`, `*.rcg.gz` → Rcg; the replay extensions (kReplayExtensions) → Replay.
+FileKind classify(const fs::path& name);
+
+/// File-name endings of compact replays (docs/replay-format.md).
+extern const std::vector<std::string> kReplayExtensions;
+
+struct LogEntry {
+  std::string path;  ///< relative to the root, '/'-separated, never starts with '/' or holds ".."
+  FileKind kind = FileKind::Other;
+  std::uintmax_t bytes = 0;
+};
+
+/// Every replay and rcg file below `root`, at most `max_depth` directory levels deep, sorted by
+/// path. Symbolic links are followed only when their target stays inside `root`; `skip` (e.g.
+/// the cache directory) is left out. Unreadable subdirectories are skipped, not fatal.
+Result<std::vector<LogEntry>> list_logs(const fs::path& root, int max_depth,
+                                        const fs::path& skip = {});
+
+/// Resolves a client-supplied relative path (already percent-decoded once by the HTTP layer)
+/// against `root`. Fails with Error::what starting "forbidden" for absolute paths, "..", NUL
+/// bytes, backslashes, a second layer of percent-encoding, or anything whose canonical form
+/// (symbolic links resolved) lies outside canonical(root); with "not found" when the file does
+/// not exist or is not a regular file.
+Result<fs::path> resolve_inside(const fs::path& root, const std::string& relative);
+
+/// Writes the replay of rcg log `rcg` (plain or gzip) to the file `out`.
+using Converter = std::function<Result<void>(const fs::path& rcg, const fs::path& out)>;
+
+/// Where the converted replay of `rcg` is cached: `cache_dir`/<hash of canonical path, size and
+/// mtime><first replay extension>. A changed log therefore gets a new cache entry.
+fs::path cache_path(const fs::path& cache_dir, const fs::path& rcg);
+
+struct ServerOptions {
+  fs::path root;        ///< directory whose logs are served
+  fs::path web_dir;     ///< the player's static files (index.html, src/, css/)
+  fs::path cache_dir;   ///< converted replays are written here (created when missing)
+  std::string host = "127.0.0.1";
+  int port = 8080;      ///< 0 picks a free port
+  int max_depth = 6;    ///< directory levels searched below root
+};
+
+/// The HTTP server. Routes:
+///   GET /                    → web_dir/index.html
+///   GET /src/*, /css/*       → the player's modules and style sheets
+///   GET /api/list            → {"root": name, "logs": [{"path","kind":"replay"|"rcg","bytes"}]}
+///   GET /api/replay?path=REL → the replay bytes (rcg converted and cached first)
+/// Bad paths get 403, missing files 404, failed conversions 500 with a text body.
+class Server {
+ public:
+  Server(ServerOptions options, Converter converter);
+  ~Server();
+  Server(const Server&) = delete;
+  Server& operator=(const Server&) = delete;
+
+  /// Binds the socket; returns the port actually bound.
+  Result<int> bind();
+  /// Serves until stop() is called (from any thread). Call bind() first.
+  Result<void> run();
+  void stop();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The player's directory: `GLIDERS_WEB_DIR` from the environment when set, otherwise
+/// `<exe dir>/web` when it holds index.html (installed layout), otherwise the source tree's
+/// web/ that was compiled in.
+fs::path default_web_dir(const fs::path& executable);
+
+/// Default cache: $XDG_CACHE_HOME/gliders/view, else $HOME/.cache/gliders/view, else
+/// <temp dir>/gliders-view-cache.
+fs::path default_cache_dir();
+
+}  // namespace gliders::view
