@@ -1,5 +1,5 @@
 file(GLOB core_tests_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
 add_executable(core_tests ${core_tests_sources})
-target_link_libraries(core_tests PRIVATE gliders_core GTest::gtest_main rapidcheck rapidcheck_gtest gliders_warnings)
+target_link_libraries(core_tests PRIVATE gliders_core ZLIB::ZLIB GTest::gtest_main rapidcheck rapidcheck_gtest gliders_warnings)
 target_compile_definitions(core_tests PRIVATE GLIDERS_FIXTURES="${GLIDERS_FIXTURES}")
 gtest_discover_tests(core_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

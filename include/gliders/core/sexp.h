@@ -6,6 +6,18 @@
 // Accepted: lists "( ... )", atoms (symbols and numbers such as -0, 1e-05, 0x9), double-quoted
 // strings with spaces, parentheses and backslash-escaped quotes, several top-level expressions
 // in one text ("(dash 10)(done)"), a trailing NUL, and CR/LF as white space.
+//
+// Details of the grammar (src/core/sexp.cpp):
+// - White space is space, tab, CR, LF, VT, FF. An atom is a run of any other bytes except
+//   '(', ')', '"' and NUL; a '"' ends an atom and starts a string. Top level may hold lists,
+//   atoms and strings; top-level siblings are linked through Node::next like list children.
+// - Inside a string a backslash escapes the next byte, so \" does not end it; any byte but the
+//   closing quote may appear (NUL included).
+// - Outside strings a NUL ends the text; only further NUL bytes may follow it.
+// - Errors: stray ')', unterminated string (offset of its opening quote), unclosed list (offset
+//   of the innermost unclosed '('), bytes after NUL, nesting deeper than max_depth, and texts
+//   longer than 4 GiB. The parser is iterative; no input can overflow the stack.
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
@@ -28,6 +40,9 @@ struct Node {
 };
 
 class Document;
+
+/// Deepest list nesting accepted; deeper input is an error (server messages nest 4 deep).
+inline constexpr std::size_t max_depth = 256;
 
 /// A light handle to one node of a Document.
 class View {
@@ -82,6 +97,13 @@ class Document {
   View operator[](std::size_t i) const { return i < top_.size() ? View(this, top_[i]) : View(); }
   const std::vector<std::uint32_t>& top() const { return top_; }
   const Node& node(std::uint32_t i) const { return nodes_[i]; }
+  /// Number of nodes, the index-0 sentinel included.
+  std::size_t node_count() const { return nodes_.size(); }
+  /// Drops all nodes but keeps the arena's capacity (see parse_into).
+  void clear() {
+    nodes_.resize(1);
+    top_.clear();
+  }
 
  private:
   friend class Parser;
@@ -92,8 +114,19 @@ class Document {
 /// Parses `text`. `where` names the source in errors (a file name, "see message", ...).
 Result<Document> parse(std::string_view text, std::string_view where = {});
 
-/// Parses a number atom the way the server's logs and messages write them.
+/// Parses `text` into `doc`, reusing its arena: the hot-path form (no allocation once the
+/// arena has grown to the size of the usual message). On error `doc` is left empty.
+Result<void> parse_into(Document& doc, std::string_view text, std::string_view where = {});
+
+/// Writes `v` back as text: lists as "(a b c)" with single spaces, strings re-quoted with their
+/// escapes as in the source. parse(to_text(v)) has the same structure as v.
+std::string to_text(View v);
+
+/// Parses a number atom the way the server's logs and messages write them: optional sign, then
+/// a decimal with optional fraction and exponent ("-0", "1e-05", ".5") or 0x hex ("0x40001").
+/// The whole atom must be the number; "inf", "nan", out-of-range values and junk give nullopt.
 std::optional<double> parse_double(std::string_view atom);
+/// Decimal or 0x hex integer with optional sign; nullopt when not an integer or out of range.
 std::optional<long long> parse_int(std::string_view atom);
 
 }  // namespace gliders::sexp
