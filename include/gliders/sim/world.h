@@ -146,7 +146,10 @@ struct Player {
   int dash_cycles = 0;    ///< "dashed recently" for the foul referee
   int catch_ban = 0;      ///< cycles until the next legal catch
   int moves_since_catch = 0;  ///< goalie moves since the last catch (goalie_max_moves)
-  std::uint32_t state = 0;    ///< state bits (namespace state)
+  std::uint32_t state = 0;    ///< live state bits (namespace state); transient bits are
+                              ///< reduced at the end of step() as the server's resetState does
+  std::uint32_t shown_state = 0;  ///< the bits as of the end of the last step, before that
+                                  ///< reduction: what the rcg show / monitor of that step carries
   Counters counters;
 
   // --- collision flags for sense_body (cleared after each sense_body) ---
@@ -189,6 +192,8 @@ struct Player {
   const PlayerType& ptype(const struct World& w) const;
 
   // ===== fields added by other engineers (append below; tell the physics engineer) =====
+  // REFEREE: fouls called against this player (Stadium::punishFoulPlay), set by referee.cpp.
+  int foul_count = 0;
 };
 
 /// Per-team bookkeeping.
