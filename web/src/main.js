@@ -1,0 +1,18 @@
+// Entry point of the page: starts the app, fills the log list and, with ?replay=PATH in the
+// URL, opens that log at once.
+import { App } from './app.js';
+
+const app = new App({
+  document,
+  window,
+  fetch: (url) => fetch(url),
+  now: () => performance.now(),
+  raf: (fn) => requestAnimationFrame(fn),
+});
+window.gliders = app; // for the browser test and for poking around in the console
+app.start();
+
+const wanted = new URLSearchParams(location.search).get('replay');
+// Both requests at once: the replay does not wait for the list.
+if (wanted) app.load(wanted);
+app.loadList();
