@@ -1,0 +1,57 @@
+#pragma once
+// Private helpers shared by the gliders_log sources.
+#include <cstdint>
+#include <string>
+#include <string_view>
+
+#include "gliders/core/error.h"
+#include "gliders/log/rcg.h"
+
+namespace gliders::log::detail {
+
+inline bool is_gzip(std::string_view bytes) {
+  return bytes.size() >= 2 && static_cast<unsigned char>(bytes[0]) == 0x1f &&
+         static_cast<unsigned char>(bytes[1]) == 0x8b;
+}
+
+/// Inflates one or more concatenated gzip members. A truncated or corrupt stream gives an Error
+/// whose offset is the compressed byte offset; `partial` then holds what was inflated.
+Result<std::string> gunzip(std::string_view bytes, std::string_view where, std::string* partial = nullptr);
+/// gzip (RFC 1952) of `data` at `level` (0-9), no file name, mtime 0 (like gzip -n).
+std::string gzip(std::string_view data, int level = 9);
+
+Result<std::string> read_file(const std::string& path);
+Result<void> write_file(const std::string& path, std::string_view data);
+
+/// Readers per format family. `data` is decompressed; they fill `out.game` and set out.error
+/// on the first bad record.
+void read_binary(std::string_view data, Format format, std::string_view where, ReadOutcome& out);
+void read_text(std::string_view data, Format format, std::string_view where, ReadOutcome& out);
+void read_json(std::string_view data, std::string_view where, ReadOutcome& out);
+
+/// Counting the stoppage index and the mode/score in force, shared by all readers.
+struct FrameTracker {
+  int last_cycle = -1;
+  int stoppage = 0;
+  int playmode = 0;
+  int score_l = 0, score_r = 0;
+  void place(Frame& f) {
+    if (f.cycle == last_cycle) {
+      ++stoppage;
+    } else {
+      stoppage = 0;
+      last_cycle = f.cycle;
+    }
+    f.stoppage = stoppage;
+    f.playmode = playmode;
+    f.score_l = score_l;
+    f.score_r = score_r;
+  }
+};
+
+void add_playmode(Game& g, FrameTracker& t, PlayModeRecord r);
+void add_team(Game& g, FrameTracker& t, TeamRecord r);
+void add_frame(Game& g, FrameTracker& t, Frame f);
+void add_msg(Game& g, MsgRecord r);
+
+}  // namespace gliders::log::detail
