@@ -58,26 +58,36 @@ struct PlayerType {
   /// Type 0: the values of the server parameters (spec 6.1 table), observation defaults (6.2).
   static PlayerType default_type(const ServerParams& sp);
 
-  // ---- derived quantities (librcsc's PlayerType conventions) ----
+  // ---- derived quantities (librcsc's PlayerType conventions; full-power = max_dash_power) ----
   /// player_size + kickable_margin + ball_size.
   double kickable_area(const ServerParams& sp) const;
   /// catchable_area_l * catchable_area_l_stretch (the stretched catch length).
   double max_catchable_length(const ServerParams& sp) const;
-  /// Terminal speed when dashing at max power with effort_max forever:
-  /// min(player_speed_max, maxpower*dash_power_rate*effort_max / (1 - player_decay)).
+  /// (2 - stretch) * catchable_area_l: inside it a catch succeeds with catch_probability.
+  double reliable_catchable_length(const ServerParams& sp) const;
+  /// Terminal speed when dashing forward at full power with effort_max:
+  /// min(player_speed_max, max_dash_power*dash_power_rate*effort_max / (1 - player_decay)).
   double real_speed_max(const ServerParams& sp) const;
-  /// Dash power (at effort `effort`) whose acceleration alone keeps the player at
-  /// real_speed_max: the stamina-limited steady state of a running player.
+  /// Dash power (at `effort`) whose acceleration exactly replaces the decay loss at
+  /// player_speed_max, capped at max_dash_power.
   double dash_power_to_keep_max_speed(const ServerParams& sp, double effort) const;
-  /// Stamina consumed per cycle at that power minus stamina_inc_max (>0 means stamina drains).
+  /// Stamina-limited steady state: the terminal speed when dashing every cycle with power
+  /// stamina_inc_max (so that recovery at recovery 1 balances consumption and stamina never
+  /// drops), i.e. min(real_speed_max, stamina_inc_max*dash_power_rate*effort_max/(1-decay)).
+  double sustainable_speed(const ServerParams& sp) const;
+  /// Net stamina loss per cycle when running at player_speed_max with effort_max
+  /// (power to keep max speed minus stamina_inc_max); > 0 means the stamina drains.
   double stamina_drain_at_max_speed(const ServerParams& sp) const;
-  /// Full-power forward dash cycles from rest (effort_max, no noise) until the speed comes
-  /// within 0.01 of real_speed_max (librcsc's cycles-to-reach-max-speed).
+  /// Full-power forward dash cycles from rest until the speed comes within 0.01 of
+  /// real_speed_max (from the closed-form geometric series, as librcsc).
   int cycles_to_reach_max_speed(const ServerParams& sp) const;
-  /// dash_distance[k] = distance covered after k+1 cycles of full-power forward dashes from
-  /// rest (effort_max, no noise, speed clamped to player_speed_max), k < n.
+  /// dash_distance_table(sp, n)[k] = distance covered after k+1 cycles of forward dashes at
+  /// full power from rest and full stamina (no noise; the last dash of the speed ramp only
+  /// tops up to player_speed_max; effort follows the stamina model of spec 5 without
+  /// capacity). Stops early if stamina runs out.
   std::vector<double> dash_distance_table(const ServerParams& sp, int n = 50) const;
-  /// Number of full-power dash cycles needed to cover `distance` from rest (table lookup).
+  /// Cycles of full-power dashing needed to cover `distance` from rest, using a 50-step
+  /// table and real_speed_max beyond it (0 for distance <= 0.001).
   int cycles_to_cover_distance(const ServerParams& sp, double distance) const;
 
   bool operator==(const PlayerType&) const = default;
