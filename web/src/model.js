@@ -170,8 +170,13 @@ export class ReplayModel {
     if (this.index >= this.last) this.t = 0;
     if (!this.playing) { this.playing = true; this.emit('play'); }
   }
+  /// Pauses on a whole frame, so that what is drawn is exactly one show record.
   pause() {
-    if (this.playing) { this.playing = false; this.emit('pause'); }
+    if (this.playing) {
+      this.playing = false;
+      this.t = this.index;
+      this.emit('pause');
+    }
   }
   toggle() { if (this.playing) this.pause(); else this.play(); }
 

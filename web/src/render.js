@@ -32,6 +32,9 @@ export const DEFAULT_OPTIONS = Object.freeze({
   trailLength: 20,
 });
 
+/// Smallest drawn player radius in CSS pixels.
+export const PLAYER_MIN_PX = 8;
+
 function teamColor(p) {
   const goalie = (p.state & STATE.GOALIE) !== 0;
   if (p.side === 'l') return goalie ? COLORS.leftGoalie : COLORS.left;
@@ -238,7 +241,7 @@ export class Renderer {
     const c = cam.toScreen(p.x, p.y);
     const flip = cam.flip ? Math.PI : 0;
     // Drawn larger than life (as every monitor does): at zoom 1 a 0.3 m player is ~2.5 px.
-    const body = Math.max(this.playerRadius(p, model) * s, 7);
+    const body = Math.max(this.playerRadius(p, model) * s, PLAYER_MIN_PX);
     const kick = Math.max(this.kickableRadius(p, model) * s, body + 2);
     const color = teamColor(p);
     const bodyDir = rad(p.body) + flip;
@@ -287,11 +290,17 @@ export class Renderer {
     ctx.stroke();
 
     if (this.options.numbers) {
-      ctx.fillStyle = '#101010';
-      ctx.font = `bold ${Math.round(body * 1.15)}px system-ui, sans-serif`;
-      ctx.textAlign = 'center';
-      ctx.textBaseline = 'middle';
-      ctx.fillText(String(p.unum), c.x, c.y + 0.5);
+      // The number beside the player (soccerwindow2's habit), outlined to read on any colour.
+      ctx.font = `bold ${Math.max(11, Math.round(body * 0.95))}px system-ui, sans-serif`;
+      ctx.textAlign = 'left';
+      ctx.textBaseline = 'bottom';
+      const tx = c.x + body * 0.75;
+      const ty = c.y - body * 0.55;
+      ctx.lineWidth = 3;
+      ctx.strokeStyle = 'rgba(0,0,0,0.75)';
+      ctx.strokeText(String(p.unum), tx, ty);
+      ctx.fillStyle = '#ffffff';
+      ctx.fillText(String(p.unum), tx, ty);
     }
     if (this.options.stamina && Number.isFinite(p.stamina)) {
       const max = model.params.stamina_max || 8000;
@@ -309,8 +318,8 @@ export class Renderer {
       ctx.fillStyle = red ? '#e01010' : '#ffd400';
       ctx.strokeStyle = '#000';
       ctx.lineWidth = 1;
-      ctx.fillRect(c.x + body * 0.6, c.y - body * 1.6, 5, 7);
-      ctx.strokeRect(c.x + body * 0.6, c.y - body * 1.6, 5, 7);
+      ctx.fillRect(c.x - body * 1.25 - 5, c.y - body * 1.3, 6, 8);
+      ctx.strokeRect(c.x - body * 1.25 - 5, c.y - body * 1.3, 6, 8);
     }
   }
 
@@ -407,7 +416,7 @@ export class Renderer {
       if (!p.state) continue;
       const c = this.camera.toScreen(p.x, p.y);
       const d = Math.hypot(c.x - px, c.y - py);
-      const r = Math.max(this.playerRadius(p, model) * this.camera.scale, 7) + 3;
+      const r = Math.max(this.playerRadius(p, model) * this.camera.scale, PLAYER_MIN_PX) + 3;
       if (d <= r && d < bestD) { best = p; bestD = d; }
     }
     return best;

@@ -120,6 +120,10 @@ describe('ReplayModel clock', () => {
     m.tick(FRAME_MS * 2.5);
     expect(m.t).toBeCloseTo(2.5);
     expect(m.index).toBe(2);
+    m.pause();
+    expect(m.t).toBe(2); // paused on a whole frame
+    m.play();
+    m.tick(FRAME_MS * 0.5);
     m.faster();
     expect(m.speed).toBe(2);
     m.tick(FRAME_MS);
