@@ -13,7 +13,7 @@
 #include <utility>
 
 #include "gliders/core/sexp.h"
-#include "gliders/core/numfmt.h"
+#include "param_numfmt.h"
 
 namespace gliders {
 

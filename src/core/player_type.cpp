@@ -8,7 +8,7 @@
 #include <utility>
 
 #include "gliders/core/sexp.h"
-#include "gliders/core/numfmt.h"
+#include "param_numfmt.h"
 
 namespace gliders {
 

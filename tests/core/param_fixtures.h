@@ -5,6 +5,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 #include <map>
 #include <string>
@@ -52,6 +53,13 @@ inline std::vector<std::string> split_lines(const std::string& text, std::size_t
     pos = end + 1;
   }
   return lines;
+}
+
+/// std::ostream's default double format (printf "%g"), written independently of numfmt.
+inline std::string g6(double v) {
+  char buf[32];
+  const int n = std::snprintf(buf, sizeof buf, "%g", v);
+  return std::string(buf, n > 0 ? static_cast<std::size_t>(n) : 0);
 }
 
 inline bool starts_with(std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; }

@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "gliders/core/numfmt.h"
 #include "param_fixtures.h"
 
 namespace gliders {
@@ -204,7 +203,7 @@ RC_GTEST_PROP(Params, ConfRoundTripRandomValues, (int i, int d_num, bool b)) {
       RC_ASSERT(bool(sp.set(info.name, b)));
     }
     if (info.type == ParamType::Double) {
-      RC_ASSERT(bool(sp.set(info.name, std::stod(format_num(d)))));
+      RC_ASSERT(bool(sp.set(info.name, std::stod(testing::g6(d)))));
     }
   }
   ServerParams back;

@@ -11,7 +11,6 @@
 #include <string>
 #include <vector>
 
-#include "gliders/core/numfmt.h"
 #include "param_fixtures.h"
 
 namespace gliders {
@@ -58,7 +57,7 @@ TEST(PlayerType, JsonLogTypesEqualGenerated) {
     const PlayerType& t = types[i];
     EXPECT_EQ(recorded[i].at("id"), std::to_string(t.id));
     EXPECT_EQ(recorded[i].size(), 30u);
-#define CHECK_FIELD(name, ver) EXPECT_EQ(recorded[i].at(#name), format_num(t.name)) << "type " << i << " " #name;
+#define CHECK_FIELD(name, ver) EXPECT_EQ(recorded[i].at(#name), testing::g6(t.name)) << "type " << i << " " #name;
     GLIDERS_PLAYER_TYPE_FIELDS(CHECK_FIELD)
 #undef CHECK_FIELD
   }
@@ -215,7 +214,7 @@ TEST(PlayerType, TypeZeroIsTheServerParameters) {
   EXPECT_DOUBLE_EQ(t.effort_max, 0.9);
   EXPECT_DOUBLE_EQ(t.dist_noise_rate, 0.02);
   EXPECT_DOUBLE_EQ(t.catchable_area_l_stretch, 1.0);
-  EXPECT_EQ(format_num(t.team_far_length), "125.096");
+  EXPECT_EQ(testing::g6(t.team_far_length), "125.096");
 }
 
 }  // namespace
