@@ -52,7 +52,7 @@ get_filename_component(GLIDERS_DEFAULT_FIXTURES "${CMAKE_SOURCE_DIR}/../shared/f
 set(GLIDERS_FIXTURES "${GLIDERS_DEFAULT_FIXTURES}" CACHE PATH "Recorded rcssserver fixtures")
 
 # Each module owns a directory under src/ with its own CMakeLists.txt; tests live in tests/<module>.
-foreach(module core sim log view server agent tournament app)
+foreach(module core sim log sim/conformance view server agent tournament app)
   if(EXISTS "${CMAKE_SOURCE_DIR}/src/${module}/CMakeLists.txt")
     add_subdirectory(src/${module})
   endif()

@@ -10,5 +10,6 @@ namespace gliders::app {
 using Run = std::function<int()>;
 
 // Add new subcommands here and in main.cpp's table.
+Run add_conformance(CLI::App& app);  // cmd_conformance.cpp
 
 }  // namespace gliders::app
