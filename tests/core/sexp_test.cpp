@@ -272,7 +272,9 @@ Tree make_tree(int depth) {
     return {a, a};
   }
   if (kind == 1) {
-    std::string s = "\"" + *gen_string_body() + "\"";
+    std::string s = "\"";
+    s += *gen_string_body();
+    s += '"';
     return {s, s};
   }
   const int n = *rc::gen::inRange(0, 5);
