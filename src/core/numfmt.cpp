@@ -1,6 +1,8 @@
 #include "gliders/core/numfmt.h"
 
 #include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <system_error>
 
 namespace gliders {
@@ -18,12 +20,56 @@ inline bool small_integral(double v, long long& iv) {
   return true;
 }
 
+// Fast exact "%.6g" for 1e-4 <= |v| < 999999 away from rounding ties and decade edges, which is
+// nearly every number the server prints. Scales |v| into [1e5, 1e6) by an exact power of ten
+// (one rounding, error < 1.2e-10) and takes the 6 digits. Returns 0 when it cannot decide, and
+// the caller then uses std::to_chars.
+std::size_t fast_g6(char* buf, double v) {
+  static constexpr double kLower[10] = {1e-4, 1e-3, 1e-2, 1e-1, 1e0, 1e1, 1e2, 1e3, 1e4, 1e5};
+  static constexpr double kScale[10] = {1e9, 1e8, 1e7, 1e6, 1e5, 1e4, 1e3, 1e2, 1e1, 1e0};
+  const double a = std::fabs(v);
+  if (!(a >= 1e-4 && a < 999999.0)) return 0;
+  int k = 9;
+  while (a < kLower[k]) --k;  // decade: 10^(k-4) <= a, up to inexact negative powers (guarded)
+  const double scaled = a * kScale[k];
+  if (!(scaled >= 100000.5 && scaled <= 999999.4)) return 0;  // near a decade edge
+  const double fl = std::floor(scaled);
+  if (std::fabs(scaled - fl - 0.5) < 1e-6) return 0;  // near a tie: needs the exact value
+  auto n = static_cast<std::uint32_t>(scaled - fl > 0.5 ? fl + 1.0 : fl);
+  char digits[6];
+  for (int i = 5; i >= 0; --i) {
+    digits[i] = static_cast<char>('0' + n % 10);
+    n /= 10;
+  }
+  int nd = 6;
+  while (digits[nd - 1] == '0') --nd;  // digits[0] is never 0
+  const int e = k - 4;                  // decimal exponent of the leading digit
+  char* p = buf;
+  if (v < 0.0) *p++ = '-';
+  if (e >= 0) {
+    for (int i = 0; i <= e; ++i) *p++ = digits[i];
+    if (nd > e + 1) {
+      *p++ = '.';
+      for (int i = e + 1; i < nd; ++i) *p++ = digits[i];
+    }
+  } else {
+    *p++ = '0';
+    *p++ = '.';
+    for (int i = -1; i > e; --i) *p++ = '0';
+    for (int i = 0; i < nd; ++i) *p++ = digits[i];
+  }
+  return static_cast<std::size_t>(p - buf);
+}
+
 std::size_t write_general(char* buf, double v, int precision) {
   long long iv = 0;
   if (precision >= 6 && small_integral(v, iv)) {
     char* p = buf;
     if (iv == 0 && std::signbit(v)) *p++ = '-';
     return static_cast<std::size_t>(std::to_chars(p, buf + kNumBufSize, iv).ptr - buf);
+  }
+  if (precision == 6) {
+    if (const std::size_t n = fast_g6(buf, v)) return n;
   }
   // std::to_chars with an explicit precision is specified to match printf("%.*g").
   const auto r = std::to_chars(buf, buf + kNumBufSize, v, std::chars_format::general, precision);

@@ -20,6 +20,7 @@ namespace gliders {
 namespace {
 
 const std::string kFixtures = GLIDERS_FIXTURES;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // What `std::ostream << v` prints under default flags, through printf as libstdc++ does.
 std::string printf_g(double v, int precision = 6) {
@@ -46,8 +47,8 @@ TEST(Numfmt, EdgeCases) {
   EXPECT_EQ(format_num(1e100), "1e+100");
   EXPECT_EQ(format_num(2.5e-300), "2.5e-300");
   EXPECT_EQ(format_num(std::numeric_limits<double>::denorm_min()), "4.94066e-324");
-  EXPECT_EQ(format_num(INFINITY), "inf");
-  EXPECT_EQ(format_num(-INFINITY), "-inf");
+  EXPECT_EQ(format_num(kInf), "inf");
+  EXPECT_EQ(format_num(-kInf), "-inf");
   EXPECT_EQ(format_num(std::nan("")), "nan");
   EXPECT_EQ(format_num(0.5, 1), "0.5");
   EXPECT_EQ(format_num(0.25, 1), "0.2");  // half to even on the exact binary value
@@ -93,7 +94,7 @@ TEST(Numfmt, QuantizeAndDegrees) {
   for (double half : {2.5, 3.5, -2.5}) {
     double r = half / kRad2Deg;
     for (int k = 0; k < 8 && r * kRad2Deg != half; ++k)
-      r = std::nextafter(r, r * kRad2Deg < half ? INFINITY : -INFINITY);
+      r = std::nextafter(r, r * kRad2Deg < half ? kInf : -kInf);
     ASSERT_EQ(r * kRad2Deg, half);
     EXPECT_EQ(rad2ideg_round(r), static_cast<int>(std::rint(half)));
     EXPECT_EQ(rad2ideg_round(r), half == 3.5 ? 4 : (half > 0 ? 2 : -2));
@@ -112,6 +113,37 @@ RC_GTEST_PROP(NumfmtProp, MatchesPrintfG, ()) {
   RC_ASSERT(format_num(f) == printf_g(f));
   const int prec = *rc::gen::inRange(1, 25);
   if (!std::isnan(v)) RC_ASSERT(format_num(v, prec) == printf_g(v, prec));
+}
+
+// Every value the show records and see messages can hold: Quantize(., 0.0001) positions over the
+// whole outer field, Quantize(., 0.001) and Quantize(., 0.1) distances and angles. These go through
+// the fast path, so each must equal printf exactly.
+TEST(Numfmt, QuantizedGridsMatchPrintf) {
+#ifdef NDEBUG
+  constexpr int kStride = 2;
+#else
+  constexpr int kStride = 29;  // sanitizer builds: a sample
+#endif
+  std::size_t checked = 0, bad = 0;
+  std::string first_bad;
+  auto check = [&](double v) {
+    ++checked;
+    if (format_num(v) != printf_g(v) && bad++ == 0) first_bad = printf_g(v, 17);
+  };
+  for (int k = -1300000; k <= 1300000; k += kStride) check(k * 0.0001);
+  for (int k = -1300000; k <= 1300000; k += kStride) check(std::rint(k / 10.0) * 0.001);
+  for (int k = -200000; k <= 200000; k += kStride) check(quantize(k * 0.00731, 0.1));
+  // Near rounding ties of the 6th digit and near decade edges.
+  for (double base : {0.1234565, 1.234565, 12.34565, 123.4565, 1234.565, 12345.65, 123456.5, 0.00099999995,
+                      9.999995, 99999.95, 999999.5, 0.0001, 0.001, 1e-4 * (1 - 1e-16)})
+    for (int u = -64; u <= 64; ++u) {
+      double v = base;
+      for (int i = 0; i < std::abs(u); ++i) v = std::nextafter(v, u < 0 ? 0.0 : kInf);
+      check(v);
+      check(-v);
+    }
+  EXPECT_GT(checked, 5000000u / kStride);
+  EXPECT_EQ(bad, 0u) << first_bad;
 }
 
 // ------------------------------------------------------------------ fixtures
