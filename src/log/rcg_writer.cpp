@@ -75,10 +75,12 @@ void append_params(std::string& s, const char* head, const ParamRecord& r) {
     s += r.raw;
     return;
   }
+  // The server writes "(server_param (a 1)(b 2))": a space after the head only.
   s += '(';
   s += head;
+  s += ' ';
   for (const auto& [k, v] : r.values) {
-    s += " (";
+    s += "(";
     s += k;
     s += ' ';
     s += v;

@@ -1,0 +1,120 @@
+// `gliders convert IN -o OUT`: a game log (rcg v1-v6 or JSON, plain or gzipped) to the compact
+// replay of the HTML5 player (docs/replay-format.md), or, when OUT ends in .rcg / .rcg.gz, to
+// rcg v6 text. `--text` writes a readable dump instead (of a replay, or of the replay of an rcg).
+#include <fmt/core.h>
+
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "gliders/log/rcg.h"
+#include "gliders/log/rcg_writer.h"
+#include "gliders/log/replay.h"
+
+namespace gliders::app {
+namespace {
+
+struct ConvertArgs {
+  std::string in;
+  std::string out;
+  bool text = false;
+  bool stored = false;
+  bool stats = false;
+};
+
+bool ends_with(const std::string& s, const std::string& suffix) {
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+bool read_all(const std::string& path, std::string& data) {
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) return false;
+  char buf[1 << 16];
+  std::size_t n = 0;
+  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, n);
+  const bool ok = std::ferror(f) == 0;
+  std::fclose(f);
+  return ok;
+}
+
+bool write_all(const std::string& path, const std::string& data) {
+  if (path.empty() || path == "-") return std::fwrite(data.data(), 1, data.size(), stdout) == data.size();
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  if (!f) return false;
+  const bool ok = std::fwrite(data.data(), 1, data.size(), f) == data.size();
+  return std::fclose(f) == 0 && ok;
+}
+
+int run_convert(const ConvertArgs& a) {
+  using clock = std::chrono::steady_clock;
+  std::string input;
+  if (!read_all(a.in, input)) {
+    fmt::print(stderr, "gliders convert: cannot read {}\n", a.in);
+    return 1;
+  }
+  if (a.out.empty() && !a.text) {
+    fmt::print(stderr, "gliders convert: give -o OUT (or --text to print a dump)\n");
+    return 2;
+  }
+  // A replay as input: only the text dump makes sense.
+  if (input.size() >= 4 && input.compare(0, 4, "GLRP") == 0) {
+    auto r = log::decode_replay(input);
+    if (!r) {
+      fmt::print(stderr, "gliders convert: {}\n", r.error().to_string());
+      return 1;
+    }
+    if (!a.text) {
+      fmt::print(stderr, "gliders convert: {} is already a replay; use --text to dump it\n", a.in);
+      return 2;
+    }
+    return write_all(a.out, log::replay_to_text(*r)) ? 0 : 1;
+  }
+  const auto t0 = clock::now();
+  auto g = log::read_rcg_partial(input, a.in);
+  const auto t1 = clock::now();
+  for (const std::string& w : g.game.warnings) fmt::print(stderr, "warning: {}\n", w);
+  if (g.error) {
+    fmt::print(stderr, "gliders convert: {}\n", g.error->to_string());
+    return 1;
+  }
+  std::string output;
+  if (!a.text && (ends_with(a.out, ".rcg") || ends_with(a.out, ".rcg.gz"))) {
+    output = log::write_rcg_v6_text(g.game);
+    if (ends_with(a.out, ".gz")) output = log::gzip_bytes(output);
+  } else {
+    const auto slash = a.in.find_last_of('/');
+    const log::Replay replay = log::make_replay(g.game, slash == std::string::npos ? a.in : a.in.substr(slash + 1));
+    output = a.text ? log::replay_to_text(replay) : log::encode_replay(replay, {!a.stored, 9});
+  }
+  const auto t2 = clock::now();
+  if (!write_all(a.out, output)) {
+    fmt::print(stderr, "gliders convert: cannot write {}\n", a.out);
+    return 1;
+  }
+  if (a.stats) {
+    const auto ms = [](auto d) { return std::chrono::duration<double, std::milli>(d).count(); };
+    fmt::print(stderr, "{}: {} ({}), {} bytes, {} frames ({} repeated), read {:.0f} ms; output {} bytes, {:.0f} ms\n",
+               a.in, log::format_name(g.game.format), g.game.version, input.size(), g.game.frames.size(),
+               g.game.repeated_shows(), ms(t1 - t0), output.size(), ms(t2 - t1));
+  }
+  return 0;
+}
+
+}  // namespace
+
+Run add_convert(CLI::App& app) {
+  auto args = std::make_shared<ConvertArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "convert", "Convert a game log (rcg v1-v6/JSON, plain or .gz) to a compact replay (.glr) or to rcg v6");
+  sub->add_option("input", args->in, "input rcg (or a .glr replay with --text)")->required();
+  sub->add_option("-o,--output", args->out,
+                  "output file: a replay, or rcg v6 text when it ends in .rcg / .rcg.gz; '-' = stdout");
+  sub->add_flag("--text", args->text, "write a readable text dump of the replay instead");
+  sub->add_flag("--stored", args->stored, "do not gzip the replay body (debugging)");
+  sub->add_flag("--stats", args->stats, "print sizes and times to stderr");
+  return [args] { return run_convert(*args); };
+}
+
+}  // namespace gliders::app
