@@ -98,7 +98,12 @@ void append_num(std::string& out, double v, int precision) {
   out.append(buf, write_general(buf, v, precision));
 }
 
-void append_num(std::string& out, std::int64_t v) {
+void append_int(std::string& out, std::int64_t v) {
+  char buf[24];
+  out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
+}
+
+void append_uint(std::string& out, std::uint64_t v) {
   char buf[24];
   out.append(buf, std::to_chars(buf, buf + sizeof buf, v).ptr);
 }

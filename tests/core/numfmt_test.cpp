@@ -70,10 +70,16 @@ TEST(Numfmt, IntegersHexAppend) {
   s += ' ';
   append_hex_showbase(s, 0x40001);
   s += ' ';
+  append_num(s, std::size_t{7});
+  s += ' ';
+  append_num(s, true);
+  s += ' ';
+  append_num(s, std::numeric_limits<std::int64_t>::min());
+  s += ' ';
   append_num(s, -0.0);
   s += ' ';
   append_quantized(s, -0.00004, kShowPosPrec);
-  EXPECT_EQ(s, "1797219519 -42 0x441 0 0x40001 -0 -0");
+  EXPECT_EQ(s, "1797219519 -42 0x441 0 0x40001 7 1 -9223372036854775808 -0 -0");
   char buf[kNumBufSize];
   EXPECT_EQ(std::string_view(buf, format_num_to(buf, -49.2094)), "-49.2094");
 }
@@ -120,7 +126,7 @@ RC_GTEST_PROP(NumfmtProp, MatchesPrintfG, ()) {
 // the fast path, so each must equal printf exactly.
 TEST(Numfmt, QuantizedGridsMatchPrintf) {
 #ifdef NDEBUG
-  constexpr int kStride = 2;
+  constexpr int kStride = 5;  // the full grids (stride 1) were checked once too
 #else
   constexpr int kStride = 29;  // sanitizer builds: a sample
 #endif

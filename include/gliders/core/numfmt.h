@@ -10,9 +10,12 @@
 //
 // All append_* functions append to a std::string without locale or stream overhead.
 #include <cmath>
+#include <concepts>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <type_traits>
 
 #include "gliders/core/vec2.h"
 
@@ -35,9 +38,16 @@ inline constexpr double kShowDirPrec = 0.001;   ///< body, neck and view angles,
 void append_num(std::string& out, double v);
 /// Same with `precision` significant digits (as after std::setprecision(precision)); 0 acts as 1.
 void append_num(std::string& out, double v, int precision);
-/// Integers print plainly.
-void append_num(std::string& out, std::int64_t v);
-inline void append_num(std::string& out, int v) { append_num(out, static_cast<std::int64_t>(v)); }
+/// Integers print plainly; bool prints as 0 / 1 like the server's streams.
+void append_int(std::string& out, std::int64_t v);
+void append_uint(std::string& out, std::uint64_t v);
+template <std::integral T>
+void append_num(std::string& out, T v) {
+  if constexpr (std::is_signed_v<T>)
+    append_int(out, static_cast<std::int64_t>(v));
+  else
+    append_uint(out, static_cast<std::uint64_t>(v));
+}
 /// Appends quantize(v, q) in the default format.
 inline void append_quantized(std::string& out, double v, double q) { append_num(out, quantize(v, q)); }
 /// `std::hex << std::showbase` as the server prints player state flags: "0x441", but "0" for 0.
