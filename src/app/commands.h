@@ -11,5 +11,6 @@ using Run = std::function<int()>;
 
 // Add new subcommands here and in main.cpp's table.
 Run add_conformance(CLI::App& app);  // cmd_conformance.cpp
+Run add_params(CLI::App& app);  // cmd_params.cpp
 
 }  // namespace gliders::app

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
 
   using Adder = gliders::app::Run (*)(CLI::App&);
   const std::vector<Adder> adders = {
+      gliders::app::add_params,
       gliders::app::add_conformance,
   };
   std::vector<std::pair<CLI::App*, gliders::app::Run>> runs;
