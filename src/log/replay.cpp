@@ -3,6 +3,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <nlohmann/json.hpp>
 
@@ -287,37 +288,41 @@ std::string encode_replay(const Replay& r, const EncodeOptions& opt) {
     }
     section(body, kMessages, kNoObject, o);
   }
+  // Sections are written field by field (all X, then all Y, ...): deflate compresses a run of
+  // like data better than the fields of one object interleaved (354 vs 382 KB on the full match).
+  std::vector<std::pair<std::uint8_t, std::pair<std::uint8_t, Out>>> per_object;
+  const auto put = [&](std::uint8_t tag, std::uint8_t obj, Out o) { per_object.push_back({tag, {obj, std::move(o)}}); };
   std::vector<std::int32_t> q(n);
   for (std::size_t i = 0; i < n; ++i) q[i] = F[i].ball_x;
-  section(body, kX, 0, positions(q));
+  put(kX, 0, positions(q));
   for (std::size_t i = 0; i < n; ++i) q[i] = F[i].ball_y;
-  section(body, kY, 0, positions(q));
+  put(kY, 0, positions(q));
   for (std::size_t k = 0; k < 22; ++k) {
     const auto obj = static_cast<std::uint8_t>(k + 1);
     const auto P = [&](std::size_t i) -> const ReplayPlayer& { return F[i].players[k]; };
     for (std::size_t i = 0; i < n; ++i) q[i] = P(i).x;
-    section(body, kX, obj, positions(q));
+    put(kX, obj, positions(q));
     for (std::size_t i = 0; i < n; ++i) q[i] = P(i).y;
-    section(body, kY, obj, positions(q));
+    put(kY, obj, positions(q));
     Out o;
     for (std::size_t i = 0; i < n; ++i) o.sv(replay_wrap180(static_cast<std::int64_t>(P(i).body) - (i ? P(i - 1).body : 0)));
-    section(body, kBody, obj, o);
+    put(kBody, obj, o);
     o.b.clear();
     for (std::size_t i = 0; i < n; ++i) o.u8(static_cast<std::uint32_t>(static_cast<std::uint8_t>(static_cast<std::int8_t>(P(i).neck))));
-    section(body, kNeck, obj, o);
+    put(kNeck, obj, o);
     o.b.clear();
     for (std::size_t i = 0; i < n; ++i) o.sv(static_cast<std::int64_t>(P(i).stamina) - (i ? P(i - 1).stamina : 0));
-    section(body, kStamina, obj, o);
-    section(body, kState, obj,
+    put(kStamina, obj, o);
+    put(kState, obj,
             change_list(n, [&](std::size_t i) { return P(i).state == P(i - 1).state; },
                         [&](Out& w, std::size_t i) { w.uv(P(i).state); }));
-    section(body, kType, obj,
+    put(kType, obj,
             change_list(n, [&](std::size_t i) { return P(i).type == P(i - 1).type; },
                         [&](Out& w, std::size_t i) { w.uv(P(i).type); }));
-    section(body, kView, obj,
+    put(kView, obj,
             change_list(n, [&](std::size_t i) { return P(i).view == P(i - 1).view; },
                         [&](Out& w, std::size_t i) { w.uv(P(i).view); }));
-    section(body, kPoint, obj,
+    put(kPoint, obj,
             change_list(
                 n,
                 [&](std::size_t i) {
@@ -331,10 +336,13 @@ std::string encode_replay(const Replay& r, const EncodeOptions& opt) {
                     w.sv(P(i).point_y);
                   }
                 }));
-    section(body, kFocus, obj,
+    put(kFocus, obj,
             change_list(n, [&](std::size_t i) { return P(i).focus == P(i - 1).focus; },
                         [&](Out& w, std::size_t i) { w.uv(P(i).focus); }));
   }
+  std::stable_sort(per_object.begin(), per_object.end(),
+                   [](const auto& a, const auto& b) { return a.first < b.first; });
+  for (const auto& [tag, rest] : per_object) section(body, tag, rest.first, rest.second);
   if (!r.debug.empty()) {
     Out o;
     o.uv(r.debug.size());
