@@ -12,6 +12,7 @@ using Run = std::function<int()>;
 // Add new subcommands here and in main.cpp's table.
 Run add_conformance(CLI::App& app);  // cmd_conformance.cpp
 Run add_params(CLI::App& app);  // cmd_params.cpp
+Run add_view(CLI::App& app);  // cmd_view.cpp
 Run add_convert(CLI::App& app);  // cmd_convert.cpp
 
 }  // namespace gliders::app

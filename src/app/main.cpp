@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   const std::vector<Adder> adders = {
       gliders::app::add_params,
       gliders::app::add_conformance,
+      gliders::app::add_view,
       gliders::app::add_convert,
   };
   std::vector<std::pair<CLI::App*, gliders::app::Run>> runs;

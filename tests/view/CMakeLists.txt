@@ -1,5 +1,6 @@
 # Tests of gliders_view: path safety, listing, caching and the HTTP routes (in-process server
-# on 127.0.0.1, free port).
+# on 127.0.0.1, free port); with gliders_log also the real converter on the fixtures, and the
+# `gliders view` process itself (e2e).
 if(NOT TARGET gliders_view)
   return()
 endif()
@@ -10,3 +11,21 @@ target_link_libraries(view_tests PRIVATE gliders_view PkgConfig::HTTPLIB nlohman
   GTest::gtest_main Threads::Threads gliders_warnings)
 target_compile_definitions(view_tests PRIVATE GLIDERS_FIXTURES="${GLIDERS_FIXTURES}")
 gtest_discover_tests(view_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+if(TARGET gliders_log AND EXISTS "${CMAKE_SOURCE_DIR}/include/gliders/log/replay.h")
+  add_executable(view_fixture_tests fixtures_test.cpp)
+  target_link_libraries(view_fixture_tests PRIVATE gliders_view gliders_log PkgConfig::HTTPLIB
+    nlohmann_json::nlohmann_json GTest::gtest_main Threads::Threads gliders_warnings)
+  target_compile_definitions(view_fixture_tests PRIVATE GLIDERS_FIXTURES="${GLIDERS_FIXTURES}"
+    GLIDERS_WEB_SOURCE_DIR="${CMAKE_SOURCE_DIR}/web")
+  gtest_discover_tests(view_fixture_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endif()
+
+if(TARGET gliders)
+  add_executable(view_cli_tests cli_test.cpp)
+  target_link_libraries(view_cli_tests PRIVATE PkgConfig::HTTPLIB GTest::gtest_main Threads::Threads gliders_warnings)
+  target_compile_definitions(view_cli_tests PRIVATE GLIDERS_FIXTURES="${GLIDERS_FIXTURES}"
+    GLIDERS_BIN="$<TARGET_FILE:gliders>")
+  add_dependencies(view_cli_tests gliders)
+  gtest_discover_tests(view_cli_tests PROPERTIES LABELS e2e DISCOVERY_TIMEOUT 60)
+endif()

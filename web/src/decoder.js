@@ -73,6 +73,19 @@ class Reader {
 
 const utf8 = new TextDecoder('utf-8');
 
+/// One show record. `players` (22 entries, l1..l11 then r1..r11) is built on first access.
+class Frame {
+  constructor(index, playersOf, fields) {
+    Object.assign(this, fields);
+    Object.defineProperty(this, 'lazy', { value: { index, playersOf, players: null }, enumerable: false });
+  }
+  get players() {
+    const l = this.lazy;
+    if (!l.players) l.players = l.playersOf(l.index);
+    return l.players;
+  }
+}
+
 const wrap = (a) => ((((a + 180) % 360) + 360) % 360) - 180;
 
 /// Decompresses one gzip member (browsers and node: only web streams are used).
@@ -282,30 +295,35 @@ export function decodeBody(body) {
     if (!debugByFrame.has(rec.frame)) debugByFrame.set(rec.frame, []);
     debugByFrame.get(rec.frame).push(rec);
   }
-  let stoppage = 0;
-  for (let i = 0; i < n; ++i) {
-    if (i > 0) stoppage = cycles[i] === cycles[i - 1] ? stoppage + 1 : 0;
+  // Frames are built at once, their 22 players only when first asked for: a full match has
+  // ~150 000 player states and the page draws only the few frames it visits.
+  const playersOf = (i) => {
     const players = new Array(22);
     for (let k = 0; k < 22; ++k) {
       const s = slots[k];
       const view = s.view[i];
       const focus = s.focus[i];
-      const point = s.point ? s.point[i] : null;
       players[k] = {
         side: s.side, unum: s.unum, type: s.type[i], state: s.state[i],
         x: s.x[i] / 100, y: s.y[i] / 100, body: s.body[i], neck: s.neck[i],
         viewWidth: view >> 1, viewQuality: view & 1 ? 'h' : 'l',
         stamina: s.stamina[i],
         focus: focus ? { side: focus <= 11 ? 'l' : 'r', unum: focus <= 11 ? focus : focus - 11 } : null,
-        point,
+        point: s.point ? s.point[i] : null,
       };
     }
+    return players;
+  };
+  let stoppage = 0;
+  for (let i = 0; i < n; ++i) {
+    if (i > 0) stoppage = cycles[i] === cycles[i - 1] ? stoppage + 1 : 0;
+    // Ball velocity is not stored; the displacement to the next frame stands in for it.
     const vx = i + 1 < n ? (bx[i + 1] - bx[i]) / 100 : 0;
     const vy = i + 1 < n ? (by[i + 1] - by[i]) / 100 : 0;
-    const frame = {
+    const frame = new Frame(i, playersOf, {
       cycle: cycles[i], stoppage, mode: modeNames[modeIds[i]] ?? String(modeIds[i]), modeId: modeIds[i],
-      score: scoreList[i], ball: { x: bx[i] / 100, y: by[i] / 100, vx, vy }, players,
-    };
+      score: scoreList[i], ball: { x: bx[i] / 100, y: by[i] / 100, vx, vy },
+    });
     const dbg = debugByFrame.get(i);
     if (dbg) frame.decision = dbg;
     frames[i] = frame;

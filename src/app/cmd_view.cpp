@@ -1,0 +1,98 @@
+// gliders view [DIR] [--host H] [--port P]: serves the HTML5 log player and the replays and rcg
+// logs found below DIR (rcg logs are converted to replays on demand, into a cache directory).
+#include <fmt/core.h>
+
+#include <csignal>
+#include <cstdio>
+#include <filesystem>
+#include <pthread.h>
+#include <string>
+#include <thread>
+
+#include "commands.h"
+#include "gliders/log/replay.h"
+#include "gliders/view/server.h"
+
+namespace gliders::app {
+
+namespace {
+
+// The converter behind /api/replay for rcg logs: the log module's reader and replay encoder.
+Result<void> convert_rcg(const std::filesystem::path& rcg, const std::filesystem::path& out) {
+  return log::convert_rcg_to_replay(rcg.string(), out.string());
+}
+
+}  // namespace
+
+Run add_view(CLI::App& app) {
+  struct Options {
+    std::string dir = ".";
+    std::string host = "127.0.0.1";
+    int port = 8080;
+    std::string cache;
+    std::string web;
+    int depth = 6;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("view", "Serve the HTML5 log player for the replays and rcg logs in DIR");
+  sub->add_option("dir", opt->dir, "Directory searched (recursively) for *.glr replays and *.rcg[.gz] logs")
+      ->check(CLI::ExistingDirectory);
+  sub->add_option("--host", opt->host, "Address to listen on")->capture_default_str();
+  sub->add_option("--port", opt->port, "TCP port (0 = any free port; the chosen one is printed)")
+      ->check(CLI::Range(0, 65535))
+      ->capture_default_str();
+  sub->add_option("--cache", opt->cache,
+                  "Directory for replays converted from rcg logs (default $XDG_CACHE_HOME/gliders/view)");
+  sub->add_option("--web", opt->web, "Directory of the player's files (default: found automatically)");
+  sub->add_option("--depth", opt->depth, "Directory levels searched below DIR")
+      ->check(CLI::Range(1, 64))
+      ->capture_default_str();
+
+  return [opt]() -> int {
+    view::ServerOptions o;
+    o.root = opt->dir;
+    o.host = opt->host;
+    o.port = opt->port;
+    o.max_depth = opt->depth;
+    o.cache_dir = opt->cache.empty() ? view::default_cache_dir() : std::filesystem::path(opt->cache);
+    std::error_code ec;
+    o.web_dir = opt->web.empty() ? view::default_web_dir(std::filesystem::read_symlink("/proc/self/exe", ec))
+                                 : std::filesystem::path(opt->web);
+
+    // Block SIGINT/SIGTERM in every thread (the server's workers inherit the mask); one watcher
+    // thread waits for them and stops the server, since stop() is not async-signal-safe.
+    sigset_t signals;
+    sigemptyset(&signals);
+    sigaddset(&signals, SIGINT);
+    sigaddset(&signals, SIGTERM);
+    pthread_sigmask(SIG_BLOCK, &signals, nullptr);
+
+    view::Server server(o, convert_rcg);
+    auto port = server.bind();
+    if (!port) {
+      fmt::print(stderr, "gliders view: {}\n", port.error().to_string());
+      return 1;
+    }
+    fmt::print("gliders view: serving {} at http://{}:{}/ (player files {}, cache {})\n",
+               std::filesystem::weakly_canonical(o.root, ec).string(), o.host, *port, o.web_dir.string(),
+               o.cache_dir.string());
+    std::fflush(stdout);
+
+    std::thread watcher([&server, signals] {
+      int sig = 0;
+      sigwait(&signals, &sig);
+      server.stop();
+    });
+    auto ran = server.run();
+    // run() returns after stop() (signal) or on a listen failure; wake the watcher either way.
+    pthread_kill(watcher.native_handle(), SIGTERM);
+    watcher.join();
+    if (!ran) {
+      fmt::print(stderr, "gliders view: {}\n", ran.error().to_string());
+      return 1;
+    }
+    return 0;
+  };
+}
+
+}  // namespace gliders::app

@@ -1,0 +1,109 @@
+// `gliders view` as a process: it prints its address for --port 0, serves the list and a
+// converted replay, refuses a path outside its directory, and exits 0 on SIGTERM.
+#include <gtest/gtest.h>
+#include <httplib.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <regex>
+#include <string>
+#include <thread>
+
+#include "tmpdir.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Child {
+  pid_t pid = -1;
+  int out_fd = -1;
+  ~Child() {
+    if (pid > 0) {
+      kill(pid, SIGKILL);
+      waitpid(pid, nullptr, 0);
+    }
+    if (out_fd >= 0) close(out_fd);
+  }
+};
+
+// Reads the child's stdout until the address line shows up (bounded).
+int read_port(int fd) {
+  std::string out;
+  const auto until = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  const std::regex addr(R"(http://127\.0\.0\.1:(\d+)/)");
+  while (std::chrono::steady_clock::now() < until) {
+    fd_set set;
+    FD_ZERO(&set);
+    FD_SET(fd, &set);
+    timeval tv{0, 200000};
+    if (select(fd + 1, &set, nullptr, nullptr, &tv) > 0) {
+      char buf[512];
+      const ssize_t n = read(fd, buf, sizeof buf);
+      if (n <= 0) return -1;
+      out.append(buf, static_cast<std::size_t>(n));
+      std::smatch m;
+      if (std::regex_search(out, m, addr)) return std::stoi(m[1].str());
+    }
+  }
+  return -1;
+}
+
+TEST(ViewCommand, ServesAndStopsOnSigterm) {
+  const fs::path fixtures = GLIDERS_FIXTURES;
+  if (!fs::is_directory(fixtures / "rcg")) GTEST_SKIP() << "fixtures not found";
+  gliders::view::test::TempDir tmp;
+  const std::string cache = (tmp.path() / "cache").string();
+  int pipefd[2];
+  ASSERT_EQ(pipe(pipefd), 0);
+  Child child;
+  child.pid = fork();
+  ASSERT_GE(child.pid, 0);
+  if (child.pid == 0) {
+    dup2(pipefd[1], 1);
+    close(pipefd[0]);
+    close(pipefd[1]);
+    execl(GLIDERS_BIN, GLIDERS_BIN, "view", fixtures.c_str(), "--host", "127.0.0.1", "--port", "0", "--cache",
+          cache.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(pipefd[1]);
+  child.out_fd = pipefd[0];
+  const int port = read_port(child.out_fd);
+  ASSERT_GT(port, 0) << "no address printed";
+
+  httplib::Client c("127.0.0.1", port);
+  c.set_read_timeout(120);
+  auto list = c.Get("/api/list");
+  ASSERT_TRUE(list);
+  EXPECT_EQ(list->status, 200);
+  EXPECT_NE(list->body.find("rcg/full-v6-match.rcg.gz"), std::string::npos);
+  auto index = c.Get("/");
+  ASSERT_TRUE(index);
+  EXPECT_EQ(index->status, 200);
+  EXPECT_NE(index->body.find("src/main.js"), std::string::npos);
+  auto replay = c.Get("/api/replay?path=rcg%2Fv6-text-short.rcg.gz");
+  ASSERT_TRUE(replay);
+  EXPECT_EQ(replay->status, 200) << replay->body;
+  EXPECT_EQ(replay->body.substr(0, 4), "GLRP");
+  auto out = c.Get("/api/replay?path=..%2Ffixtures%2Frcg%2Fv6-text-short.rcg.gz");
+  ASSERT_TRUE(out);
+  EXPECT_EQ(out->status, 403);
+
+  ASSERT_EQ(kill(child.pid, SIGTERM), 0);
+  int status = 0;
+  pid_t done = 0;
+  for (int i = 0; i < 100 && done == 0; ++i) {
+    done = waitpid(child.pid, &status, WNOHANG);
+    if (done == 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  ASSERT_EQ(done, child.pid) << "gliders view did not stop within 5 s of SIGTERM";
+  child.pid = -1;
+  EXPECT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 0);
+}
+
+}  // namespace
