@@ -447,6 +447,7 @@ Result<Warnings> apply_option(std::string_view option, ServerParams& sp, PlayerP
   const std::string_view name = trim(o.substr(0, sep));
   const std::string_view value = trim(o.substr(sep + 1));
   if (name.empty()) return fail(where, 0, "missing parameter name");
+  if (name == "include") return Warnings{where + ": include of " + std::string(value) + " not followed"};
   return apply_assignment(name, value, where, 0, sp, pp);
 }
 

@@ -400,6 +400,20 @@ TEST(Params, OptionsForms) {
   EXPECT_EQ(*sp.get_text("game_log_dir"), "\"/a b\"");
 }
 
+TEST(Params, TimeConversionsAndHeteroSeed) {
+  ServerParams sp;
+  EXPECT_EQ(sp.half_time_cycles(), 3000);
+  EXPECT_EQ(sp.extra_half_time_cycles(), 1000);
+  sp.half_time = 25;
+  EXPECT_EQ(sp.half_time_cycles(), 250);  // the transcript game: half time at cycle 250
+  sp.simulator_step = 40;
+  EXPECT_EQ(sp.half_time_cycles(), 625);
+  PlayerParams pp;
+  EXPECT_EQ(pp.hetero_seed(1797219519u), 1797219519u);
+  pp.random_seed = 1003;
+  EXPECT_EQ(pp.hetero_seed(1797219519u), 1003u);
+}
+
 TEST(Params, StringValuesWithEscapesInMessages) {
   ServerParams sp;
   auto w = apply_server_param_message(R"x((server_param (team_l_start "run \"x\" (now)")))x", sp);

@@ -307,6 +307,14 @@ struct ServerParams {
   /// with or without double or single quotes.
   Result<void> set_text(std::string_view name, std::string_view text);
 
+  /// half_time / extra_half_time in cycles: round(seconds * 1000 / simulator_step), with the
+  /// raw (configured) simulator_step; slow_down_factor does not change the cycle count.
+  int half_time_cycles() const { return seconds_to_cycles(half_time); }
+  int extra_half_time_cycles() const { return seconds_to_cycles(extra_half_time); }
+  int seconds_to_cycles(int seconds) const {
+    return simulator_step > 0 ? static_cast<int>(seconds * 1000.0 / simulator_step + 0.5) : 0;
+  }
+
   bool operator==(const ServerParams&) const = default;
 };
 
@@ -322,6 +330,12 @@ struct PlayerParams {
   std::optional<std::string> get_text(std::string_view name) const;
   Result<void> set(std::string_view name, const ParamValue& value);
   Result<void> set_text(std::string_view name, std::string_view text);
+
+  /// The seed of the hetero type generator: random_seed if >= 0, else the simulator seed (the
+  /// server then writes that value back into random_seed, so player_param shows it).
+  std::uint32_t hetero_seed(std::uint32_t simulator_seed) const {
+    return random_seed >= 0 ? static_cast<std::uint32_t>(random_seed) : simulator_seed;
+  }
 
   bool operator==(const PlayerParams&) const = default;
 };
