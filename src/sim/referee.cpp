@@ -1179,15 +1179,18 @@ void pen_check_score(World& w, Outbox& out) {
     if (rs.pen_nr_taken % 2 == 0 && tl.penalty_score != tr.penalty_score) {
       say(w, out, tl.penalty_score > tr.penalty_score ? "penalty_winner_l" : "penalty_winner_r");
       rs.pen_timeover = true;
+    } else if (rs.pen_nr_taken % 2 == 0 && rs.pen_nr_taken >= 2 * (w.sp.pen_max_extra_kicks + nr)) {
+      // All extra kicks taken and still level (spec §7.13): coin toss or draw. (The server
+      // source tests this after the branch above, where it can never be reached; we follow
+      // the documented behaviour so that a shoot-out always ends.)
+      if (w.sp.pen_random_winner) {
+        const bool left = w.rng_referee.drand(0, 1) < 0.5;
+        say(w, out, left ? "penalty_winner_l" : "penalty_winner_r");
+      } else {
+        say(w, out, "penalty_draw");
+      }
+      rs.pen_timeover = true;
     }
-  } else if (rs.pen_nr_taken > 2 * (w.sp.pen_max_extra_kicks + nr)) {
-    // (unreachable with the condition above, as in rcssserver)
-    if (w.sp.pen_random_winner) {
-      say(w, out, w.rng_referee.drand(0, 1) < 0.5 ? "penalty_winner_l" : "penalty_winner_r");
-    } else {
-      say(w, out, "penalty_draw");
-    }
-    rs.pen_timeover = true;
   } else {
     const int left_kicks = nr - rs.pen_nr_taken / 2;
     int max_l = tl.penalty_score + left_kicks;

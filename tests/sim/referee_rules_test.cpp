@@ -1039,7 +1039,7 @@ TEST(RefereePenalty, ShootOutSequenceWithNobodyKicking) {
   EXPECT_NEAR(w.ball.pos.x, -g * 10.0, 1e-9);
   const bool left_first = w.mode == PlayMode::PenaltySetup_l;
   std::vector<PlayMode> modes{w.mode};
-  for (int k = 0; k < 400 && w.mode != PlayMode::TimeOver; ++k) {
+  for (int k = 0; k < 5000 && w.mode != PlayMode::TimeOver; ++k) {
     ++w.time;
     referee::analyse(w, out);
     if (w.mode != modes.back()) modes.push_back(w.mode);
@@ -1049,8 +1049,39 @@ TEST(RefereePenalty, ShootOutSequenceWithNobodyKicking) {
   EXPECT_EQ(modes[1], left_first ? PlayMode::PenaltyReady_l : PlayMode::PenaltyReady_r);
   EXPECT_EQ(modes[2], left_first ? PlayMode::PenaltyMiss_l : PlayMode::PenaltyMiss_r);
   EXPECT_EQ(modes[3], left_first ? PlayMode::PenaltySetup_r : PlayMode::PenaltySetup_l);
-  const int misses = w.teams[0].penalty_miss + w.teams[1].penalty_miss;
-  EXPECT_GE(misses, 4);
+  // nobody ever scores: 5 + 5 kicks, then 5 + 5 extra kicks, then a draw
+  EXPECT_EQ(w.teams[0].penalty_miss, 10);
+  EXPECT_EQ(w.teams[1].penalty_miss, 10);
+  EXPECT_TRUE(said(out, "penalty_draw"));
+  EXPECT_EQ(w.mode, PlayMode::TimeOver);
+}
+
+TEST(RefereePenalty, EarlyDecisionWhenOneTeamCannotCatchUp) {
+  ServerParams sp = test::quiet_params();
+  sp.nr_extra_halfs = 0;
+  sp.penalty_shoot_outs = true;
+  World w = make_world(sp);
+  Outbox out;
+  referee::change_play_mode(w, out, PlayMode::PlayOn);
+  w.referee.half_time_count = 1;
+  w.time = 6000;
+  referee::analyse(w, out);
+  // Left scores every kick (we credit it through a foul of the defending side), right misses.
+  int guard = 0;
+  while (w.mode != PlayMode::TimeOver && guard++ < 5000) {
+    ++w.time;
+    if (w.mode == PlayMode::PenaltyTaken_l || w.mode == PlayMode::PenaltyReady_l) {
+      // a defending field player kicking the ball is a foul of the defenders: goal
+      w.ball.pos = {0.0, 0.0};
+      referee::on_kick(w, out, R(5), 1.0);
+      continue;
+    }
+    referee::analyse(w, out);
+  }
+  EXPECT_EQ(w.mode, PlayMode::TimeOver);
+  EXPECT_TRUE(said(out, "penalty_winner_l"));
+  EXPECT_TRUE(said(out, "penalty_foul_r"));
+  EXPECT_LT(w.teams[0].penalty_score + w.teams[0].penalty_miss + w.teams[1].penalty_score + w.teams[1].penalty_miss, 10);
 }
 
 // ---------------------------------------------------------------------------------------
