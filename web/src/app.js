@@ -48,7 +48,11 @@ export class App {
   }
 
   buildHelp() {
-    const rows = SHORTCUTS.map((s) => `<tr><td>${s.label}</td><td>${s.help}</td></tr>`);
+    // Two shortcuts per row, so the table fits on the field without scrolling.
+    const cells = SHORTCUTS.map((s) => `<td class="key">${s.label}</td><td>${s.help}</td>`);
+    const rows = [];
+    const half = Math.ceil(cells.length / 2);
+    for (let i = 0; i < half; ++i) rows.push(`<tr>${cells[i]}${cells[i + half] || ''}</tr>`);
     this.el.helpTable.innerHTML = rows.join('');
   }
 
@@ -159,11 +163,16 @@ export class App {
     this.setStatus(`loading ${path}…`);
     this.el.canvas.dataset.ready = '0';
     try {
+      const t0 = this.env.now();
       const res = await this.fetchOk(API.replay(path));
       const bytes = await res.arrayBuffer();
+      const t1 = this.env.now();
       const replay = await decodeReplay(bytes);
+      const t2 = this.env.now();
       if (seq !== this.loadSeq) return null; // a newer load started meanwhile
       this.show(replay, path);
+      // How long the last load took (ms): server (+ conversion) and transfer, decoding.
+      this.loadTimings = { fetch: t1 - t0, decode: t2 - t1, bytes: bytes.byteLength };
       this.setStatus(`${path} — ${replay.frames.length} frames`);
       return this.model;
     } catch (err) {

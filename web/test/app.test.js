@@ -198,7 +198,7 @@ describe('App in a page', () => {
     expect(help.hidden).toBe(true);
     press('?');
     expect(help.hidden).toBe(false);
-    expect(document.querySelectorAll('#help-table tr').length).toBe(SHORTCUTS.length);
+    expect(document.querySelectorAll('#help-table td.key').length).toBe(SHORTCUTS.length);
     press('Escape');
     expect(help.hidden).toBe(true);
     document.getElementById('opt-offside').click();

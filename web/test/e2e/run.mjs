@@ -186,9 +186,9 @@ async function main() {
       await page.goto(`${server.base}?replay=${encodeURIComponent(full)}`);
       const error = await waitReady(page, full);
       const wall = Date.now() - t0;
-      const inPage = await page.evaluate(() => window.gliders.firstFrameMs);
+      const inPage = await page.evaluate(() => ({ first: window.gliders.firstFrameMs, ...window.gliders.loadTimings }));
       check(`page opens ${full} from the URL (${label})`, !error, error || '');
-      console.log(`TIMING page load to first frame, ${full}, ${label}: ${wall} ms (navigation start to first draw in the page: ${Math.round(inPage)} ms)`);
+      console.log(`TIMING page load to first frame, ${full}, ${label}: ${wall} ms (in the page: navigation start to first draw ${Math.round(inPage.first)} ms, of which replay request ${Math.round(inPage.fetch)} ms for ${inPage.bytes} bytes, decoding ${Math.round(inPage.decode)} ms)`);
     }
 
     // 2. The drop-down lists every fixture log.
@@ -258,6 +258,22 @@ async function main() {
       mkdirSync(dirname(SHOT), { recursive: true });
       await page.screenshot({ path: SHOT });
       console.log(`screenshot: ${SHOT}`);
+      // Two more views for a person to look at (not checked): zoomed and following the ball,
+      // and the help overlay.
+      await page.focus('#field');
+      await page.keyboard.press('f');
+      await page.waitForTimeout(100);
+      await page.screenshot({ path: SHOT.replace(/\.png$/, '-follow.png') });
+      const z = await shown(page);
+      check('follow mode keeps the ball in the middle', Math.abs(z.ballX - z.cssW / 2) < 2 && Math.abs(z.ballY - z.cssH / 2) < 2
+        || Math.abs(Math.abs(replay.frames[late].ball.x) - 52.5) < 20, `ball at ${z.ballX},${z.ballY}`);
+      await page.keyboard.press('0');
+      await page.keyboard.press('?');
+      await page.waitForTimeout(100);
+      check('? opens the help overlay', await page.$eval('#help', (h) => !h.hidden));
+      await page.screenshot({ path: SHOT.replace(/\.png$/, '-help.png') });
+      await page.keyboard.press('Escape');
+      check('Esc closes it', await page.$eval('#help', (h) => h.hidden));
     }
     check('no errors in the page', pageErrors.length === 0, pageErrors.slice(0, 3).join(' | '));
   } finally {
