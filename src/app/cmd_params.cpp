@@ -148,7 +148,8 @@ Run add_params(CLI::App& app) {
                   "optional 'server' (default) or 'player', then overrides like server::half_time=30");
   sub->add_option("--message", a->message,
                   "print the (server_param ...) (or player_param) message for protocol 18, 19 or log");
-  sub->add_option("--conf", a->conf_files, "read an rcssserver conf file first (repeatable)");
+  sub->add_option("--conf", a->conf_files, "read an rcssserver conf file first (repeatable)")
+      ->allow_extra_args(false);
   sub->add_flag("--conf-out", a->conf_out, "print the parameters as an rcssserver conf file");
   sub->add_flag("--types", a->types, "print the heterogeneous player types (player_type messages)");
   sub->add_option("--seed", a->seed, "hetero seed for --types (default: player::random_seed)");
