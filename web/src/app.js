@@ -171,6 +171,7 @@ export class App {
       const t2 = this.env.now();
       if (seq !== this.loadSeq) return null; // a newer load started meanwhile
       this.show(replay, path);
+      if (this.doc.activeElement === this.el.select) this.el.canvas.focus(); // keys work at once
       // How long the last load took (ms): server (+ conversion) and transfer, decoding.
       this.loadTimings = { fetch: t1 - t0, decode: t2 - t1, bytes: bytes.byteLength };
       this.setStatus(`${path} — ${replay.frames.length} frames`);

@@ -81,6 +81,7 @@ export class Renderer {
     if (this.options.offside) this.drawOffside(ctx, cam, state);
     if (this.options.cones) for (const p of state.players) if (p.state) this.drawCone(ctx, cam, p, model);
     if (this.options.trail) this.drawTrail(ctx, cam, model.trail(this.options.trailLength), state.ball);
+    for (const p of state.players) if (p.state) this.drawPointing(ctx, cam, p, state);
     for (const p of state.players) if (p.state) this.drawPlayer(ctx, cam, p, model);
     if (this.options.decision && state.decision) this.drawDecision(ctx, cam, state.decision, state);
     this.drawBall(ctx, cam, state.ball, model.params);
@@ -214,6 +215,37 @@ export class Renderer {
       ctx.beginPath();
       ctx.arc(c.x, c.y, (model.params.visible_distance || 3) * s, 0, 2 * Math.PI);
       ctx.stroke();
+    }
+    ctx.restore();
+  }
+
+  /// A pointing arm (point-to target) for every player; the attention-to target for the
+  /// selected one.
+  drawPointing(ctx, cam, p, state) {
+    const c = cam.toScreen(p.x, p.y);
+    ctx.save();
+    if (p.point) {
+      const t = cam.toScreen(p.point.x, p.point.y);
+      ctx.strokeStyle = 'rgba(255,255,255,0.5)';
+      ctx.setLineDash([2, 3]);
+      ctx.lineWidth = 1;
+      ctx.beginPath();
+      ctx.moveTo(c.x, c.y);
+      ctx.lineTo(t.x, t.y);
+      ctx.stroke();
+    }
+    if (p.focus && this.isSelected(p)) {
+      const q = state.players[(p.focus.side === 'r' ? 11 : 0) + p.focus.unum - 1];
+      if (q && q.state) {
+        const t = cam.toScreen(q.x, q.y);
+        ctx.strokeStyle = 'rgba(0,229,255,0.7)';
+        ctx.setLineDash([]);
+        ctx.lineWidth = 1.2;
+        ctx.beginPath();
+        ctx.moveTo(c.x, c.y);
+        ctx.lineTo(t.x, t.y);
+        ctx.stroke();
+      }
     }
     ctx.restore();
   }

@@ -8,7 +8,7 @@ import { fileURLToPath } from 'node:url';
 import { SHORTCUTS, actionForKey, applyAction } from '../src/controls.js';
 import { App, API } from '../src/app.js';
 import { Camera, ReplayModel } from '../src/model.js';
-import { Renderer } from '../src/render.js';
+import { Renderer, staminaColor } from '../src/render.js';
 import { encodeReplay, syntheticFrames } from './encode.js';
 
 function recordingContext() {
@@ -113,6 +113,46 @@ describe('actions', () => {
     const b = ctx.renderer.lastBallScreen;
     const want = ctx.camera.toScreen(state.ball.x, state.ball.y);
     expect(b).toEqual(want);
+  });
+});
+
+describe('renderer details', () => {
+  const setup = () => {
+    const camera = new Camera();
+    const ctx = recordingContext();
+    const renderer = new Renderer({ getContext: () => ctx, width: 0, height: 0 }, camera);
+    renderer.fit(1000, 650, 1);
+    const frames = syntheticFrames(5);
+    frames[4].players[1].state = 0x1 | 0x40000; // l2: yellow card
+    frames[4].players[12].state = 0x1 | 0x80000; // r2: red card
+    frames[4].players[2].point = { x: 10, y: 10 };
+    const model = new ReplayModel({ teams: { l: 'A', r: 'B' }, frames: frames.map((f) => ({ ...f, mode: 'play_on' })) });
+    model.seek(4);
+    return { camera, ctx, renderer, model };
+  };
+  it('draws yellow and red cards', () => {
+    const { ctx, renderer, model } = setup();
+    const fills = [];
+    const proxy = new Proxy(ctx, {
+      get(t, prop) { return t[prop]; },
+      set(t, prop, v) { if (prop === 'fillStyle') fills.push(v); t[prop] = v; return true; },
+    });
+    renderer.ctx = proxy;
+    renderer.draw(model.current(), model);
+    expect(fills).toContain('#ffd400');
+    expect(fills).toContain('#e01010');
+  });
+  it('picks the player under the mouse', () => {
+    const { camera, renderer, model } = setup();
+    const p = model.frame.players[13]; // r3
+    const at = camera.toScreen(p.x, p.y);
+    expect(renderer.pick(model.current(), at.x + 2, at.y - 1, model)).toMatchObject({ side: 'r', unum: 3 });
+    expect(renderer.pick(model.current(), 2, 2, model)).toBeNull();
+  });
+  it('colours stamina from red to green', () => {
+    expect(staminaColor(0)).toBe('hsl(0,85%,48%)');
+    expect(staminaColor(1)).toBe('hsl(120,85%,48%)');
+    expect(staminaColor(2)).toBe('hsl(120,85%,48%)');
   });
 });
 
