@@ -571,6 +571,38 @@ bool object_ok(const Bounds& b, const SeeObj& o, const Candidate& c, std::string
   return true;
 }
 
+std::string object_text(const SeeObj& o) {
+  std::string s = "(";
+  s += o.name;
+  for (double v : o.nums) {
+    s += ' ';
+    append_num(s, v);
+  }
+  if (!o.flags.empty()) {
+    s += ' ';
+    s += o.flags;
+  }
+  s += ')';
+  return s;
+}
+
+/// True when the server's information level for this object involves no random draw.
+bool deterministic_level(const Bounds& b, const Candidate& c, const SeeObj& o) {
+  if (c.kind == Kind::Line) return true;
+  if (o.name == "(F)" || o.name == "(G)" || o.name == "(B)" || o.name == "(P)") return true;
+  if (o.nums.empty()) return false;
+  const double D = o.nums[0];
+  const PlayerType& t = b.type;
+  switch (c.kind) {
+    case Kind::Flag:
+    case Kind::Goal: return D <= t.flag_chg_far_length || D >= t.flag_chg_too_far_length;
+    case Kind::Ball: return D <= t.ball_vel_far_length || D >= t.ball_vel_too_far_length;
+    case Kind::Player: return D <= t.unum_far_length || D >= t.unum_too_far_length;
+    case Kind::Line: break;
+  }
+  return true;
+}
+
 struct SeeResult {
   bool structure = true;
   bool all = true;
@@ -641,7 +673,10 @@ SeeResult check_see(World& w, int self_index, std::string_view recorded, SensorC
     bool ok = object_ok(b, ro, c, &why);
     if (!ok) {
       std::string detail;
-      for (double v : ro.nums) detail += " " + fmt_num(v);
+      for (double v : ro.nums) {
+        detail += ' ';
+        append_num(detail, v);
+      }
       detail += " flags '" + ro.flags + "' | true d " + fmt_num(c.d) + " +-" + fmt_num(c.dd) + " dir " +
                 fmt_num(c.ang * kRad2Deg) + " +-" + fmt_num(c.dang * kRad2Deg);
       if (c.kind == Kind::Line)
@@ -665,11 +700,19 @@ SeeResult check_see(World& w, int self_index, std::string_view recorded, SensorC
         ok = false;
         example("T" + std::to_string(w.time) + " p" + std::to_string(self_index) + " ours " + oo.name + ": " + why2);
       }
-      // Deterministic fields must agree exactly unless the recorded value is a rounding-box case
-      // (checked above): distance and direction of the same information level.
       const bool oclose = oo.name == "(F)" || oo.name == "(G)" || oo.name == "(B)" || oo.name == "(P)";
-      if (oclose != close) {
-        if (certain) res.structure = false;
+      if (oclose != close && certain) res.structure = false;
+      // Where the information level is not random, the texts must be identical (up to the
+      // rounding box, which the exactness figure shows).
+      if (oclose == close && deterministic_level(b, c, ro)) {
+        ConformanceCount& ex = r.see_objects_exact[kind_name(c.kind, close)];
+        ex.total += 1;
+        if (object_text(oo) == object_text(ro)) {
+          ex.match += 1;
+        } else {
+          example("T" + std::to_string(w.time) + " p" + std::to_string(self_index) + " not identical: recorded " +
+                  object_text(ro) + " ours " + object_text(oo));
+        }
       }
     }
     if (ok) {
@@ -784,6 +827,21 @@ std::vector<std::string_view> split_lines(std::string_view text) {
 
 }  // namespace
 
+World world_from_rcg(const log::Game& game, std::size_t frame_index, std::uint32_t seed) {
+  Context ctx = make_context(game);
+  ctx.base.rng_sensor = Rng(seed);
+  if (frame_index < game.frames.size()) {
+    const log::Frame& f = game.frames[frame_index];
+    const log::Frame* next = nullptr;
+    if (frame_index + 1 < game.frames.size()) {
+      const log::Frame& n = game.frames[frame_index + 1];
+      if ((n.cycle == f.cycle && n.stoppage == f.stoppage + 1) || (n.cycle == f.cycle + 1 && n.stoppage == 0)) next = &n;
+    }
+    load_frame(ctx.base, f, next);
+  }
+  return ctx.base;
+}
+
 SensorConformanceReport check_sensor_conformance(const log::Game& game,
                                                  const std::vector<TranscriptText>& transcripts,
                                                  std::size_t max_examples) {
@@ -837,6 +895,8 @@ SensorConformanceReport check_sensor_conformance(const log::Game& game,
         load_frame(ctx.base, game.frames[it->second], next_of(it->second));
         r.sense_body.total += 1;
         if (check_sense_body(ctx.base, self, msg, r, max_examples)) r.sense_body.match += 1;
+        r.sense_body_exact.total += 1;
+        if (sense_body_message(ctx.base, self) == msg) r.sense_body_exact.match += 1;
       } else if (msg.rfind("(see ", 0) == 0) {
         const int cycle = std::atoi(std::string(msg.substr(5, 8)).c_str());
         if (current < 0 || cycle != current_cycle) {
@@ -918,6 +978,9 @@ std::string format_sensor_conformance(const SensorConformanceReport& r) {
   s += "see objects by kind:\n";
   for (const auto& [k, v] : r.see_objects) row(k, v);
   row("all objects", r.objects_total());
+  s += "byte-identical to our generator (sense_body message; see objects at deterministic levels):\n";
+  row("sense_body text", r.sense_body_exact);
+  for (const auto& [k, v] : r.see_objects_exact) row(k, v);
   s += "sense_body fields:\n";
   for (const auto& [k, v] : r.sense_fields) row(k, v);
   if (!r.examples.empty()) {

@@ -1,7 +1,7 @@
 // Shared sensor helpers: number printing (§0.3), the landmark table (§2.2), names, protocols.
 #include <cmath>
-#include <cstdio>
 
+#include "gliders/core/numfmt.h"
 #include "sensors_internal.h"
 
 namespace gliders::sim {
@@ -13,30 +13,19 @@ bool sensors_support_player_protocol(int protocol) { return protocol >= 7 && pro
 int protocol_of(double version) { return static_cast<int>(std::floor(version)); }
 
 std::string fmt_num(double v) {
-  // iostream's default float format is printf's %g with precision 6 (sign of zero kept).
-  char buf[40];
-  const int n = std::snprintf(buf, sizeof buf, "%.6g", v);
-  return std::string(buf, static_cast<std::size_t>(n > 0 ? n : 0));
+  std::string s;
+  gliders::append_num(s, v);
+  return s;
 }
 
-double quantize(double v, double q) {
-  if (q < 1e-10) return v;
-  return std::rint(v / q) * q;
-}
+double quantize(double v, double q) { return gliders::quantize(v, q); }
 
 namespace sensors_detail {
 
-void append_num(std::string& s, double v) {
-  char buf[40];
-  const int n = std::snprintf(buf, sizeof buf, "%.6g", v);
-  if (n > 0) s.append(buf, static_cast<std::size_t>(n));
-}
+// The core's printer (numfmt.h) is byte-identical to the server's "%.6g".
+void append_num(std::string& s, double v) { gliders::append_num(s, v); }
 
-void append_int(std::string& s, int v) {
-  char buf[16];
-  const int n = std::snprintf(buf, sizeof buf, "%d", v);
-  if (n > 0) s.append(buf, static_cast<std::size_t>(n));
-}
+void append_int(std::string& s, int v) { gliders::append_int(s, v); }
 
 const std::array<Landmark, 55>& landmarks() {
   static const std::array<Landmark, 55> table = {{

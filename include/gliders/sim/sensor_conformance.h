@@ -10,6 +10,7 @@
 // 3 m close range, information levels only as far as the distance allows, §8.3.4).
 //
 // Transcript format: one datagram per line, `<ms>\t<C2S|S2C>\t<message>` (fixtures README).
+#include <cstdint>
 #include <map>
 #include <string>
 #include <string_view>
@@ -17,6 +18,7 @@
 
 #include "gliders/core/error.h"
 #include "gliders/log/rcg.h"
+#include "gliders/sim/world.h"
 
 namespace gliders::sim {
 
@@ -32,6 +34,11 @@ struct SensorConformanceReport {
   ConformanceCount see_structure;                   ///< object set and order only
   std::map<std::string, ConformanceCount> sense_fields;  ///< by sense_body field
   std::map<std::string, ConformanceCount> see_objects;   ///< by object kind
+  /// Objects that both the recording and our generator produced at a deterministic
+  /// information level (distance below the far lengths or beyond the too-far lengths, or a
+  /// close object / line): byte-identical text, by kind.
+  std::map<std::string, ConformanceCount> see_objects_exact;
+  ConformanceCount sense_body_exact;  ///< our sense_body text byte-identical to the recording
   long skipped_no_state = 0;   ///< messages whose cycle has no show record (before kick-off, half time)
   long players = 0;
   std::vector<std::string> examples;  ///< first mismatches, for diagnosis
@@ -42,6 +49,13 @@ struct TranscriptText {
   std::string name;  ///< e.g. "player05.txt"
   std::string text;  ///< the whole decompressed file
 };
+
+/// The World the sensors saw after the step that wrote show record `frame_index` of `game`:
+/// parameters and player types from the log's records, team names, ball, every player's
+/// kinematics, stamina, counters, view, focus, arm and state (protocol 18, synch see).
+/// The tackle / foul-charge timers are known only as zero or one: they count as running when
+/// the next record still shows the bit (see the .cpp). rng_sensor is seeded with `seed`.
+World world_from_rcg(const log::Game& game, std::size_t frame_index, std::uint32_t seed = 1);
 
 /// Runs the check for every player transcript against `game`.
 SensorConformanceReport check_sensor_conformance(const log::Game& game,
