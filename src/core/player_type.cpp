@@ -225,6 +225,7 @@ double PlayerType::reliable_catchable_length(const ServerParams& sp) const {
 
 double PlayerType::real_speed_max(const ServerParams& sp) const {
   const double accel = sp.max_dash_power * dash_power_rate * effort_max;
+  if (player_decay >= 1.0) return player_speed_max;  // no decay loss: only the cap limits
   return std::min(player_speed_max, accel / (1.0 - player_decay));
 }
 
@@ -234,6 +235,7 @@ double PlayerType::dash_power_to_keep_max_speed(const ServerParams& sp, double e
 }
 
 double PlayerType::sustainable_speed(const ServerParams& sp) const {
+  if (player_decay >= 1.0) return real_speed_max(sp);
   const double speed = stamina_inc_max * dash_power_rate * effort_max / (1.0 - player_decay);
   return std::min(real_speed_max(sp), speed);
 }
@@ -247,9 +249,10 @@ int PlayerType::cycles_to_reach_max_speed(const ServerParams& sp) const {
   // speed >= target - 0.01.
   const double accel = sp.max_dash_power * dash_power_rate * effort_max;
   const double target = real_speed_max(sp);
+  if (!(accel > 0.0) || player_decay <= 0.0 || player_decay >= 1.0) return 1;
   const double remaining = 1.0 - (target - 0.01) * (1.0 - player_decay) / accel;
   if (remaining <= 0.0) return 1;
-  return static_cast<int>(std::ceil(std::log(remaining) / std::log(player_decay)));
+  return std::max(1, static_cast<int>(std::ceil(std::log(remaining) / std::log(player_decay))));
 }
 
 std::vector<double> PlayerType::dash_distance_table(const ServerParams& sp, int n) const {

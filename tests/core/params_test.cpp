@@ -212,6 +212,20 @@ RC_GTEST_PROP(Params, ConfRoundTripRandomValues, (int i, int d_num, bool b)) {
   RC_ASSERT(back == sp);
 }
 
+RC_GTEST_PROP(Params, ArbitraryInputNeverCrashes, (const std::string& text)) {
+  ServerParams sp;
+  PlayerParams pp;
+  (void)apply_server_param_message(text, sp);
+  (void)apply_server_param_message("(server_param " + text + ")", sp);
+  (void)apply_player_param_message("(player_param (pt_max " + text + "))", pp);
+  (void)apply_conf(text, "fuzz.conf", sp, pp);
+  (void)apply_conf("server::half_time = " + text + "\nplayer::pt_max=" + text, "fuzz.conf", sp, pp);
+  (void)apply_option(text, sp, pp);
+  (void)apply_option("server::ball_decay=" + text, sp, pp);
+  (void)sp.set_text("landmark_file", text);
+  RC_ASSERT(sp.landmark_file.size() <= text.size());
+}
+
 TEST(Params, MessagesOfTheDefaults) {
   const ServerParams sp = ServerParams::defaults();
   const std::string m18 = server_param_message(sp, 18);

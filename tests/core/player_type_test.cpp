@@ -203,6 +203,24 @@ TEST(PlayerType, DerivedQuantities) {
   }
 }
 
+RC_GTEST_PROP(PlayerType, ArbitraryMessagesNeverCrash, (const std::string& text)) {
+  const ServerParams sp;
+  (void)parse_player_type_message(text, sp);
+  (void)parse_player_type_message("(player_type (id 1)" + text + ")", sp);
+  (void)parse_player_type_message("(player_type (id 1)(player_decay " + text + "))", sp);
+}
+
+TEST(PlayerType, DegenerateTypesStayFinite) {
+  const ServerParams sp;
+  PlayerType t = PlayerType::default_type(sp);
+  for (double decay : {0.0, 0.999, 1.0, 1.5}) {
+    t.player_decay = decay;
+    EXPECT_GE(t.cycles_to_reach_max_speed(sp), 1) << decay;
+    EXPECT_LE(t.real_speed_max(sp), t.player_speed_max) << decay;
+    EXPECT_EQ(t.dash_distance_table(sp, 5).size(), 5u);
+  }
+}
+
 TEST(PlayerType, TypeZeroIsTheServerParameters) {
   ServerParams sp;
   sp.player_decay = 0.5;
