@@ -1,7 +1,9 @@
 // Fuzzes gliders::sexp::parse: besides "no crash, no UB" it checks the parser's promises on every
 // input: views point inside the input, offsets and sizes are consistent, parse_into agrees with
 // parse, errors point inside the text, and a parse written back with to_text parses to the same.
+#include <cmath>
 #include <cstddef>
+#include <cstdlib>
 #include <cstdint>
 #include <string>
 #include <string_view>
@@ -64,6 +66,14 @@ std::size_t check_tree(const Document& d, std::string_view text) {
             auto x = v.as_double();
             check(x.has_value());
             if (*i > -(1LL << 53) && *i < (1LL << 53)) check(*x == static_cast<double>(*i));
+          }
+          // Decimal doubles agree with strtod (which accepts more, e.g. "inf" and hex floats).
+          if (auto x = v.as_double(); x && t.find_first_of("xX") == std::string_view::npos) {
+            const std::string z(t);
+            char* end = nullptr;
+            const double y = std::strtod(z.c_str(), &end);
+            check(end == z.c_str() + z.size());
+            check(y == *x && std::signbit(y) == std::signbit(*x));
           }
         }
         break;

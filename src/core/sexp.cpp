@@ -37,6 +37,34 @@ std::optional<unsigned long long> parse_magnitude(const char* b, const char* e, 
   return v;
 }
 
+// Clinger's fast path for the common "123" / "-12.3456" atoms: with at most 15 digits the
+// mantissa is an exact double, and so is 10^k for k <= 22, so one IEEE division gives the
+// correctly rounded value (the same as from_chars). Anything else returns nullopt and takes
+// the general path.
+std::optional<double> fast_decimal(const char* p, const char* e) {
+  static constexpr double kPow10[] = {1e0,  1e1,  1e2,  1e3,  1e4,  1e5,  1e6,  1e7,
+                                      1e8,  1e9,  1e10, 1e11, 1e12, 1e13, 1e14, 1e15,
+                                      1e16, 1e17, 1e18, 1e19, 1e20, 1e21, 1e22};
+  std::uint64_t m = 0;
+  int digits = 0;
+  int frac = -1;  // digits after the '.', -1 = no '.'
+  for (; p < e; ++p) {
+    const char c = *p;
+    if (c >= '0' && c <= '9') {
+      m = m * 10 + static_cast<std::uint64_t>(c - '0');
+      ++digits;
+      if (frac >= 0) ++frac;
+    } else if (c == '.' && frac < 0 && digits > 0) {
+      frac = 0;
+    } else {
+      return std::nullopt;
+    }
+  }
+  if (digits == 0 || digits > 15 || frac == 0) return std::nullopt;
+  const double v = static_cast<double>(m);
+  return frac > 0 ? v / kPow10[frac] : v;
+}
+
 bool is_hex_prefix(std::string_view s, std::size_t i) {
   return s.size() - i > 2 && s[i] == '0' && (s[i + 1] == 'x' || s[i + 1] == 'X');
 }
@@ -190,6 +218,7 @@ std::optional<double> parse_double(std::string_view s) {
   // Must start with a digit or '.': rejects "inf", "nan" and a second sign.
   const char c = s[i];
   if (!((c >= '0' && c <= '9') || c == '.')) return std::nullopt;
+  if (auto fast = fast_decimal(s.data() + i, e)) return negative ? -*fast : *fast;
   double v = 0;
   auto r = std::from_chars(s.data() + i, e, v, std::chars_format::general);
   if (r.ec != std::errc{} || r.ptr != e) return std::nullopt;

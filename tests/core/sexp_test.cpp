@@ -2,6 +2,7 @@
 #include <rapidcheck.h>
 #include <rapidcheck/gtest.h>
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -349,6 +350,22 @@ RC_GTEST_PROP(SexpProperty, NumbersRoundTrip, (long long v, double x)) {
     RC_ASSERT(p.has_value());
     RC_ASSERT(*p == x);
   }
+}
+
+// Short decimals take a fast path; it must give exactly what the general conversion gives.
+RC_GTEST_PROP(SexpProperty, ShortDecimalsMatchFromChars, ()) {
+  const auto digit = rc::gen::inRange('0', ':');
+  const auto int_part = *rc::gen::container<std::string>(*rc::gen::inRange(1, 12), digit);
+  const auto frac_part = *rc::gen::container<std::string>(*rc::gen::inRange(0, 10), digit);
+  const bool negative = *rc::gen::arbitrary<bool>();
+  std::string text = (negative ? "-" : "") + int_part;
+  if (!frac_part.empty()) text += "." + frac_part;
+  double expected = 0;
+  std::from_chars(text.data(), text.data() + text.size(), expected);
+  auto got = parse_double(text);
+  RC_ASSERT(got.has_value());
+  RC_ASSERT(*got == expected);
+  RC_ASSERT(std::signbit(*got) == std::signbit(expected));
 }
 
 }  // namespace
