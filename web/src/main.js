@@ -10,6 +10,7 @@ const app = new App({
   raf: (fn) => requestAnimationFrame(fn),
 });
 window.gliders = app; // for the browser test and for poking around in the console
+app.bootMs = performance.now(); // navigation start → modules loaded and the app built
 app.start();
 
 const wanted = new URLSearchParams(location.search).get('replay');

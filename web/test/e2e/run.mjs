@@ -186,9 +186,9 @@ async function main() {
       await page.goto(`${server.base}?replay=${encodeURIComponent(full)}`);
       const error = await waitReady(page, full);
       const wall = Date.now() - t0;
-      const inPage = await page.evaluate(() => ({ first: window.gliders.firstFrameMs, ...window.gliders.loadTimings }));
+      const inPage = await page.evaluate(() => ({ first: window.gliders.firstFrameMs, boot: window.gliders.bootMs, ...window.gliders.loadTimings }));
       check(`page opens ${full} from the URL (${label})`, !error, error || '');
-      console.log(`TIMING page load to first frame, ${full}, ${label}: ${wall} ms (in the page: navigation start to first draw ${Math.round(inPage.first)} ms, of which replay request ${Math.round(inPage.fetch)} ms for ${inPage.bytes} bytes, decoding ${Math.round(inPage.decode)} ms)`);
+      console.log(`TIMING page load to first frame, ${full}, ${label}: ${wall} ms (in the page: navigation start to first draw ${Math.round(inPage.first)} ms, of which page and modules ${Math.round(inPage.boot)} ms, replay request ${Math.round(inPage.fetch)} ms for ${inPage.bytes} bytes, decoding ${Math.round(inPage.decode)} ms)`);
     }
 
     // 2. The drop-down lists every fixture log.
@@ -264,9 +264,18 @@ async function main() {
       await page.keyboard.press('f');
       await page.waitForTimeout(100);
       await page.screenshot({ path: SHOT.replace(/\.png$/, '-follow.png') });
-      const z = await shown(page);
-      check('follow mode keeps the ball in the middle', Math.abs(z.ballX - z.cssW / 2) < 2 && Math.abs(z.ballY - z.cssH / 2) < 2
-        || Math.abs(Math.abs(replay.frames[late].ball.x) - 52.5) < 20, `ball at ${z.ballX},${z.ballY}`);
+      const z = await page.evaluate(() => {
+        const c = document.getElementById('field');
+        const r = c.getBoundingClientRect();
+        const x = Number(c.dataset.ballX), y = Number(c.dataset.ballY);
+        const dpr = c.width / r.width;
+        const d = c.getContext('2d').getImageData(Math.round(x * dpr), Math.round(y * dpr), 1, 1).data;
+        return { x, y, w: r.width, h: r.height, scale: Number(c.dataset.scale), pixel: [d[0], d[1], d[2]] };
+      });
+      const zoomed = z.scale >= 2 * (Math.min(z.w / 117, z.h / 80) - 1e-3);
+      const inView = z.x > 0 && z.x < z.w && z.y > 0 && z.y < z.h;
+      check('follow mode zooms in and keeps the (white) ball in view', zoomed && inView && z.pixel.every((v) => v > 200),
+        `scale ${z.scale}, ball ${z.x},${z.y} in ${z.w}x${z.h}, rgb ${z.pixel}`);
       await page.keyboard.press('0');
       await page.keyboard.press('?');
       await page.waitForTimeout(100);
