@@ -1,0 +1,9 @@
+# gliders_server: match orchestration (Stadium), fast mode, UDP runners.
+file(GLOB server_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT server_sources OR NOT TARGET gliders_sim OR NOT TARGET gliders_log)
+  return()
+endif()
+add_library(gliders_server STATIC ${server_sources})
+target_include_directories(gliders_server PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gliders_server PUBLIC gliders_sim gliders_log gliders_core Threads::Threads
+  PRIVATE ZLIB::ZLIB fmt::fmt gliders_warnings)

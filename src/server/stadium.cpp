@@ -1,0 +1,1174 @@
+// The sans-I/O match orchestration: client registry, the timers' schedule in virtual time
+// (spec §1.3/§1.4), the receive phase (§1.5a), the sensor phases (§1.5c), connection handling
+// (§8.7, §9, §11) and the rcg/rcl logs (§10).
+#include "gliders/server/stadium.h"
+
+#include <zlib.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <deque>
+#include <filesystem>
+#include <map>
+#include <utility>
+
+#include "gliders/core/player_type.h"
+#include "gliders/core/rng.h"
+#include "gliders/core/sexp.h"
+#include "gliders/log/rcg.h"
+#include "gliders/log/rcg_writer.h"
+#include "gliders/sim/referee.h"
+#include "gliders/sim/sensors.h"
+#include "gliders/sim/simulator.h"
+
+namespace gliders::server {
+
+namespace {
+
+using sim::PlayMode;
+
+std::string_view strip_nul(std::string_view t) {
+  while (!t.empty() && (t.back() == '\0' || t.back() == '\n' || t.back() == '\r')) t.remove_suffix(1);
+  return t;
+}
+
+bool starts_with(std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; }
+
+/// A log file written as it goes: plain stdio or a zlib gz stream.
+class LogFile {
+ public:
+  bool open(const std::string& path, int level) {
+    path_ = path;
+    if (level > 0) {
+      const std::string mode = "wb" + std::to_string(std::min(level, 9));
+      gz_ = gzopen(path.c_str(), mode.c_str());
+      return gz_ != nullptr;
+    }
+    f_ = std::fopen(path.c_str(), "wb");
+    return f_ != nullptr;
+  }
+  bool is_open() const { return f_ != nullptr || gz_ != nullptr; }
+  void write(std::string_view s) {
+    if (f_) std::fwrite(s.data(), 1, s.size(), f_);
+    if (gz_) gzwrite(gz_, s.data(), static_cast<unsigned>(s.size()));
+  }
+  void line(std::string_view s) {
+    write(s);
+    write("\n");
+  }
+  void close() {
+    if (f_) std::fclose(f_);
+    if (gz_) gzclose(gz_);
+    f_ = nullptr;
+    gz_ = nullptr;
+  }
+  const std::string& path() const { return path_; }
+  ~LogFile() { close(); }
+
+ private:
+  std::FILE* f_ = nullptr;
+  gzFile gz_ = nullptr;
+  std::string path_;
+};
+
+std::string join_dir(const std::string& dir, const std::string& name) {
+  if (dir.empty()) return name;
+  std::string d = dir;
+  if (!d.empty() && d[0] == '~') {
+    if (const char* home = std::getenv("HOME")) d = std::string(home) + d.substr(1);
+  }
+  if (d.back() != '/') d += '/';
+  return d + name;
+}
+
+bool valid_team_char(char c) {
+  return (c >= '+' && c <= '_') || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || (c >= '0' && c <= '9');
+}
+
+}  // namespace
+
+struct Conn {
+  Endpoint ep = 0;
+  ClientKind kind = ClientKind::None;
+  int slot = 0;          ///< player index, coach side, monitor ordinal
+  double version = 0.0;  ///< protocol version (monitors: monitor protocol)
+  bool eye = false;      ///< trainer eye
+  bool done = false;     ///< coach/trainer (done) since the last step
+  bool gone = false;
+  std::deque<std::string> inbox;
+};
+
+struct Fresh {
+  Endpoint ep;
+  ServerPort port;
+  std::string text;
+};
+
+struct QueuedClang {
+  int side;
+  int received;
+  std::string msg;  ///< the CLang text, e.g. "(freeform \"hi\")"
+};
+
+struct Stadium::Impl {
+  Stadium& s;
+  explicit Impl(Stadium& st) : s(st), recv_rng(Rng::derive(st.opts_.seed, "server-receive")) {}
+
+  std::map<Endpoint, Conn> conns;
+  std::array<std::optional<Endpoint>, sim::kNumPlayers> player_ep{};
+  std::array<bool, sim::kNumPlayers> ever_connected{};
+  std::array<std::optional<Endpoint>, 2> coach_ep{};
+  std::array<std::string, 2> coach_name{};
+  std::optional<Endpoint> trainer_ep;
+  std::vector<Endpoint> monitors;
+  std::vector<Fresh> fresh;
+  Rng recv_rng;
+
+  LogFile rcg, rcl;
+  int last_mode_written = -1;
+  std::optional<log::TeamRecord> last_team;
+  bool time_over_written = false;
+  std::vector<QueuedClang> clang_queue;
+  std::array<int, 2> freeform_left{};
+  int consecutive_missed = 0;
+  std::vector<int> awaited_players;
+  std::vector<Endpoint> awaited_coaches;
+  bool synch_see_sent = false;
+  std::int64_t last_step_ms = 0;
+  double next_async_vis = 0.0;
+  bool closed = false;
+  LogPaths paths;
+
+  sim::World& w() { return s.w_; }
+  const ServerParams& sp() const { return s.w_.sp; }
+  int slow() const { return std::max(1, sp().slow_down_factor); }
+
+  // ---------------------------------------------------------------- sending
+  void send(Endpoint ep, std::string text) { s.outgoing_.push_back(Datagram{ep, std::move(text)}); }
+  void send_player(int index, std::string text) {
+    if (index < 0 || index >= sim::kNumPlayers) return;
+    if (const auto& ep = player_ep[static_cast<std::size_t>(index)]) send(*ep, std::move(text));
+  }
+  void send_coach(int side, std::string text) {
+    if (side < 0 || side > 1) return;
+    if (const auto& ep = coach_ep[static_cast<std::size_t>(side)]) send(*ep, std::move(text));
+  }
+  void send_all(sim::Deliveries&& d) {
+    for (auto& x : d) {
+      if (x.to == sim::Delivery::To::Player)
+        send_player(x.index, std::move(x.text));
+      else
+        send_coach(x.index, std::move(x.text));
+    }
+  }
+  void board(const std::string& text) {
+    for (Endpoint m : monitors) send(m, "(msg " + std::to_string(w().time) + " 1 \"" + text + "\")");
+  }
+
+  // ---------------------------------------------------------------- logs
+  void rcl_line(int t, int st, std::string_view text) {
+    if (!rcl.is_open()) return;
+    std::string line = std::to_string(t) + "," + std::to_string(st) + "\t";
+    line += text;
+    rcl.line(line);
+  }
+  std::string sender_name(const Conn& c) const {
+    const auto& W = s.w_;
+    if (c.kind == ClientKind::Player)
+      return W.teams[static_cast<std::size_t>(sim::team_of_side(sim::side_of_index(c.slot)))].name + "_" +
+             std::to_string(sim::unum_of_index(c.slot));
+    if (c.kind == ClientKind::OnlineCoach) return W.teams[static_cast<std::size_t>(c.slot)].name + "_Coach";
+    return "Coach";
+  }
+  void log_recv(const Conn& c, std::string_view text) {
+    rcl_line(w().time, w().stoppage_time, "Recv " + sender_name(c) + ": " + std::string(text));
+  }
+
+  void open_logs() {
+    const ServerParams& p = sp();
+    if (!s.opts_.write_logs) return;
+    if (p.game_logging) {
+      const std::string name = p.game_log_fixed ? p.game_log_fixed_name + ".rcg" : std::string("incomplete.rcg");
+      std::error_code ec;
+      std::filesystem::create_directories(p.game_log_dir.empty() ? "." : p.game_log_dir, ec);
+      if (rcg.open(join_dir(p.game_log_dir, name), p.game_log_compression)) {
+        rcg.line("ULG6");
+        rcg.line(server_param_message(w().sp, kLogParamVersion));
+        rcg.line(player_param_message(w().pp, kLogParamVersion));
+        for (int i = 0; i < w().num_types; ++i)
+          rcg.line(player_type_message(w().types[static_cast<std::size_t>(i)], kLogParamVersion));
+      }
+    }
+    if (p.text_logging) {
+      const std::string name = p.text_log_fixed ? p.text_log_fixed_name + ".rcl" : std::string("incomplete.rcl");
+      std::error_code ec;
+      std::filesystem::create_directories(p.text_log_dir.empty() ? "." : p.text_log_dir, ec);
+      rcl.open(join_dir(p.text_log_dir, name), p.text_log_compression);
+    }
+  }
+
+  log::Frame frame() const {
+    const sim::World& W = s.w_;
+    log::Frame f;
+    f.cycle = W.time;
+    f.stoppage = W.stoppage_time;
+    f.playmode = static_cast<int>(W.mode);
+    f.score_l = W.teams[0].score;
+    f.score_r = W.teams[1].score;
+    f.ball = {sim::quantize(W.ball.pos.x, 0.0001), sim::quantize(W.ball.pos.y, 0.0001),
+              sim::quantize(W.ball.vel.x, 0.0001), sim::quantize(W.ball.vel.y, 0.0001)};
+    for (int i = 0; i < sim::kNumPlayers; ++i) {
+      const sim::Player& p = W.player(i);
+      log::Player& q = f.players[static_cast<std::size_t>(i)];
+      q.side = p.side == sim::kLeft ? 'l' : 'r';
+      q.unum = p.unum;
+      q.type = p.type;
+      q.state = p.shown_state;
+      q.x = sim::quantize(p.pos.x, 0.0001);
+      q.y = sim::quantize(p.pos.y, 0.0001);
+      q.vx = sim::quantize(p.vel.x, 0.0001);
+      q.vy = sim::quantize(p.vel.y, 0.0001);
+      q.body = sim::quantize(p.body, 0.001);
+      q.neck = sim::quantize(p.neck, 0.001);
+      if (p.state != 0 && p.pointing(W.sp.point_to_duration)) {
+        q.pointing = true;
+        q.point_x = sim::quantize(p.arm_target.x, 0.0001);
+        q.point_y = sim::quantize(p.arm_target.y, 0.0001);
+      }
+      q.view_quality = p.view_quality == sim::ViewQuality::High ? 'h' : 'l';
+      q.view_width = ever_connected[static_cast<std::size_t>(i)] ? sim::quantize(sim::view_angle_deg(W, p), 0.001) : 90.0;
+      q.has_focus_point = true;
+      q.focus_dist = sim::quantize(p.focus_dist, 0.0001);
+      q.focus_dir = sim::quantize(p.focus_dir, 0.0001);
+      q.stamina = p.stamina;
+      q.effort = p.effort;
+      q.recovery = p.recovery;
+      q.capacity = p.capacity;
+      if (p.attention_side != sim::kNeutral && p.attention_unum > 0) {
+        q.focus_side = p.attention_side == sim::kLeft ? 'l' : 'r';
+        q.focus_unum = p.attention_unum;
+      }
+      const sim::Counters& c = p.counters;
+      q.counters = {c.kick, c.dash, c.turn, c.catch_, c.move, c.turn_neck, c.change_view,
+                    c.say, c.tackle, c.pointto, c.attentionto, c.change_focus};
+    }
+    return f;
+  }
+
+  log::TeamRecord team_record() const {
+    const sim::World& W = s.w_;
+    log::TeamRecord t;
+    t.cycle = W.time;
+    t.name_l = W.teams[0].name.empty() ? "null" : W.teams[0].name;
+    t.name_r = W.teams[1].name.empty() ? "null" : W.teams[1].name;
+    t.score_l = W.teams[0].score;
+    t.score_r = W.teams[1].score;
+    const bool pen = W.teams[0].penalty_score + W.teams[0].penalty_miss + W.teams[1].penalty_score +
+                         W.teams[1].penalty_miss > 0;
+    if (pen) {
+      t.has_penalties = true;
+      t.pen_score_l = W.teams[0].penalty_score;
+      t.pen_miss_l = W.teams[0].penalty_miss;
+      t.pen_score_r = W.teams[1].penalty_score;
+      t.pen_miss_r = W.teams[1].penalty_miss;
+    }
+    return t;
+  }
+  static bool same_team(const log::TeamRecord& a, const log::TeamRecord& b) {
+    return a.name_l == b.name_l && a.name_r == b.name_r && a.score_l == b.score_l && a.score_r == b.score_r &&
+           a.pen_score_l == b.pen_score_l && a.pen_miss_l == b.pen_miss_l && a.pen_score_r == b.pen_score_r &&
+           a.pen_miss_r == b.pen_miss_r;
+  }
+
+  /// §10.1 item 5: the records of one step.
+  void write_step_records() {
+    const sim::World& W = s.w_;
+    const bool write = rcg.is_open() && W.mode != PlayMode::BeforeKickOff &&
+                       !(W.mode == PlayMode::TimeOver && time_over_written);
+    const log::Frame f = frame();
+    if (write) {
+      if (W.mode == PlayMode::TimeOver) time_over_written = true;
+      if (static_cast<int>(W.mode) != last_mode_written) {
+        log::PlayModeRecord r;
+        r.cycle = W.time;
+        r.mode = static_cast<int>(W.mode);
+        r.name = std::string(sim::play_mode_name(W.mode));
+        rcg.line(log::format_playmode(r));
+        last_mode_written = r.mode;
+      }
+      const log::TeamRecord t = team_record();
+      if (!last_team || !same_team(*last_team, t)) {
+        rcg.line(log::format_team(t));
+        last_team = t;
+      }
+      rcg.line(log::format_show_v6(f));
+    }
+    if (!monitors.empty()) send_monitor_show(f);
+  }
+
+  void send_monitor_show(const log::Frame& f) {
+    const sim::World& W = s.w_;
+    for (Endpoint m : monitors) {
+      const Conn& c = conns.at(m);
+      const int v = c.version >= 5 ? 6 : c.version >= 4 ? 5 : 4;
+      std::string show = log::format_show(f, v);
+      // "(show T ((b)..." -> "(show T (pm M) (tm L R LS RS) ((b)..."
+      const std::size_t at = show.find(" ((b)");
+      const log::TeamRecord t = team_record();
+      std::string mid = " (pm " + std::to_string(static_cast<int>(W.mode)) + ") (tm " + t.name_l + " " + t.name_r +
+                        " " + std::to_string(t.score_l) + " " + std::to_string(t.score_r);
+      if (t.has_penalties)
+        mid += " " + std::to_string(t.pen_score_l) + " " + std::to_string(t.pen_miss_l) + " " +
+               std::to_string(t.pen_score_r) + " " + std::to_string(t.pen_miss_r);
+      mid += ")";
+      if (at != std::string::npos) show.insert(at, mid);
+      send(m, std::move(show));
+    }
+  }
+
+  std::string side_part(int team) const {
+    const sim::Team& t = s.w_.teams[static_cast<std::size_t>(team)];
+    std::string out = t.name.empty() ? "null" : t.name;
+    if (!coach_name[static_cast<std::size_t>(team)].empty()) out += "_" + coach_name[static_cast<std::size_t>(team)];
+    out += "_" + std::to_string(t.score);
+    const sim::Team& o = s.w_.teams[static_cast<std::size_t>(1 - team)];
+    if (t.score == o.score && (t.penalty_score + t.penalty_miss) > 0 && (o.penalty_score + o.penalty_miss) > 0)
+      out += "_" + std::to_string(t.penalty_score);
+    return out;
+  }
+
+  // ---------------------------------------------------------------- outbox
+  void handle(sim::Outbox& out) {
+    sim::World& W = w();
+    for (auto& [i, t] : out.to_player) send_player(i, std::move(t));
+    for (auto& [side, t] : out.to_coach) send_coach(side, std::move(t));
+    for (const auto& r : out.referee) {
+      rcl_line(r.time, r.stoppage_time, "(referee " + r.text + ")");
+      send_all(sim::referee_say(W, r.text));
+      if (sp().send_comms) board("(referee " + r.text + ")");
+      if (sp().record_messages && rcg.is_open() && W.mode != PlayMode::BeforeKickOff && W.mode != PlayMode::TimeOver) {
+        log::MsgRecord m{r.time, -1, 1, "(referee " + r.text + ")"};
+        rcg.line(log::format_msg(m));
+      }
+    }
+    for (const auto& say : out.says) send_all(sim::player_say(W, say.speaker, say.text));
+    for (int i : out.substitutions) {
+      send_all(sim::change_player_type_notifications(W, i));
+      const sim::Player& p = W.player(i);
+      board("(change_player_type " + std::string(p.side == sim::kLeft ? "l" : "r") + " " + std::to_string(p.unum) +
+            " " + std::to_string(p.type) + ")");
+    }
+    for (int i : out.sense_body_requests) send_player(i, sim::sense_body_message(W, i));
+    for (int i : out.byes) drop_player(i);
+    out.clear();
+  }
+
+  void drop_player(int index) {
+    auto& ep = player_ep[static_cast<std::size_t>(index)];
+    if (!ep) return;
+    auto it = conns.find(*ep);
+    if (it != conns.end()) it->second.gone = true;
+    ep.reset();
+  }
+
+  // ---------------------------------------------------------------- connections
+  void accept(Endpoint ep, ClientKind kind, int slot, double version) {
+    Conn c;
+    c.ep = ep;
+    c.kind = kind;
+    c.slot = slot;
+    c.version = version;
+    conns[ep] = std::move(c);
+  }
+
+  void player_init(Endpoint ep, std::string_view text) {
+    auto doc = sexp::parse(text);
+    if (!doc || doc->size() != 1 || !(*doc)[0].is_list()) return send(ep, "(error illegal_command_form)");
+    const sexp::View v = (*doc)[0];
+    if (v.size() < 2 || !v[1].is_atom()) return send(ep, "(error illegal_teamname)");
+    const std::string team(v[1].text());
+    if (team.size() > 15 || !std::all_of(team.begin(), team.end(), valid_team_char))
+      return send(ep, "(error illegal_teamname_or_too_long_teamname)");
+    double version = 3.0;
+    bool goalie = false;
+    for (std::size_t i = 2; i < v.size(); ++i) {
+      const sexp::View o = v[i];
+      if (o.head() == "version" && o.size() == 2 && o[1].as_double()) {
+        version = *o[1].as_double();
+      } else if (o.head() == "goalie" && o.size() == 1) {
+        goalie = true;
+      } else {
+        return send(ep, "(error illegal_command_form)");
+      }
+    }
+    sim::World& W = w();
+    // Team side (§8.7): existing name, else the first free side (fixed names respected).
+    int side = -1;
+    for (int t = 0; t < 2; ++t)
+      if (W.teams[static_cast<std::size_t>(t)].name == team) side = t;
+    if (side < 0) {
+      const std::string& fl = sp().fixed_teamname_l;
+      const std::string& fr = sp().fixed_teamname_r;
+      if (!fl.empty() && team == fl && W.teams[0].name.empty()) side = 0;
+      else if (!fr.empty() && team == fr && W.teams[1].name.empty()) side = 1;
+      else if ((!fl.empty() && team == fl) || (!fr.empty() && team == fr))
+        return send(ep, "(error conflict_with_fixed_teamname)");
+      else if (W.teams[0].name.empty() && fl.empty()) side = 0;
+      else if (W.teams[1].name.empty() && fr.empty()) side = 1;
+      else
+        return send(ep, "(error no_more_team_or_player_or_goalie)");
+    }
+    const int protocol = sim::protocol_of(version);
+    if (!sim::sensors_support_player_protocol(protocol))
+      return send(ep, "(error no_more_player_or_goalie_or_illegal_client_version)");
+    const sim::Side sd = side == 0 ? sim::kLeft : sim::kRight;
+    int unum = 0;
+    bool have_goalie = false;
+    for (int u = 1; u <= sim::kTeamSize; ++u) {
+      const int idx = sim::player_index(sd, u);
+      if (ever_connected[static_cast<std::size_t>(idx)]) {
+        if (W.player(idx).goalie && W.player(idx).enabled) have_goalie = true;
+      } else if (unum == 0) {
+        unum = u;
+      }
+    }
+    if (unum == 0 || (goalie && have_goalie))
+      return send(ep, "(error no_more_player_or_goalie_or_illegal_client_version)");
+    const int idx = sim::player_index(sd, unum);
+    W.teams[static_cast<std::size_t>(side)].name = team;
+    sim::connect_player(W, idx, goalie, version);
+    sim::reset_player_sensors(W, idx);
+    ever_connected[static_cast<std::size_t>(idx)] = true;
+    accept(ep, ClientKind::Player, idx, version);
+    player_ep[static_cast<std::size_t>(idx)] = ep;
+    for (auto& m : sim::player_init_replies(W, idx)) send(ep, std::move(m));
+    log_recv(conns.at(ep), text);
+  }
+
+  void player_reconnect(Endpoint ep, std::string_view text) {
+    auto doc = sexp::parse(text);
+    if (!doc || doc->size() != 1 || (*doc)[0].size() < 3 || !(*doc)[0][1].is_atom() || !(*doc)[0][2].as_int())
+      return send(ep, "(error illegal_command_form)");
+    const sexp::View v = (*doc)[0];
+    sim::World& W = w();
+    if (W.mode == PlayMode::PlayOn) return send(ep, "(error cannot_reconnect_while_playon)");
+    const std::string team(v[1].text());
+    const long long unum = *v[2].as_int();
+    int side = -1;
+    for (int t = 0; t < 2; ++t)
+      if (!W.teams[static_cast<std::size_t>(t)].name.empty() && W.teams[static_cast<std::size_t>(t)].name == team) side = t;
+    if (side < 0 || unum < 1 || unum > sim::kTeamSize) return send(ep, "(error no_such_team_or_player)");
+    const int idx = sim::player_index(side == 0 ? sim::kLeft : sim::kRight, static_cast<int>(unum));
+    if (!ever_connected[static_cast<std::size_t>(idx)]) return send(ep, "(error no_such_team_or_player)");
+    sim::Player& p = W.player(idx);
+    if (p.red_card) return send(ep, "(error red_carded_player)");
+    drop_player(idx);
+    p.connected = true;
+    p.enabled = true;
+    if (p.state == 0) p.state = sim::state::kStand | (p.goalie ? sim::state::kGoalie : 0u);
+    sim::reset_player_sensors(W, idx);
+    accept(ep, ClientKind::Player, idx, p.version);
+    player_ep[static_cast<std::size_t>(idx)] = ep;
+    for (auto& m : sim::player_init_replies(W, idx, true)) send(ep, std::move(m));
+    log_recv(conns.at(ep), text);
+  }
+
+  void monitor_init(Endpoint ep, std::string_view text) {
+    auto doc = sexp::parse(text);
+    double version = 1;
+    if (doc && doc->size() == 1) {
+      const sexp::View v = (*doc)[0];
+      if (v.size() == 3 && v[1].text() == "version" && v[2].as_double()) version = *v[2].as_double();
+    }
+    if (sp().max_monitors > 0 && static_cast<int>(monitors.size()) >= sp().max_monitors)
+      return send(ep, "(error no_more_monitor)");
+    if (version < 3) return send(ep, "(error illegal_client_version)");  // binary monitors: not served
+    accept(ep, ClientKind::Monitor, static_cast<int>(monitors.size()), version);
+    monitors.push_back(ep);
+    send(ep, server_param_message(w().sp, kLogParamVersion));
+    send(ep, player_param_message(w().pp, kLogParamVersion));
+    for (int i = 0; i < w().num_types; ++i)
+      send(ep, player_type_message(w().types[static_cast<std::size_t>(i)], kLogParamVersion));
+  }
+
+  void coach_init(Endpoint ep, std::string_view text) {
+    auto doc = sexp::parse(text);
+    if (!doc || doc->size() != 1 || (*doc)[0].head() != "init") return send(ep, "(error illegal_command_form)");
+    const sexp::View v = (*doc)[0];
+    if (v.size() < 2 || !v[1].is_atom()) return send(ep, "(error illegal_command_form)");
+    const std::string team(v[1].text());
+    std::string name;
+    double version = 5.0;
+    for (std::size_t i = 2; i < v.size(); ++i) {
+      const sexp::View o = v[i];
+      if (o.is_atom() && i == 2) {
+        name = std::string(o.text());
+        if (name.size() > 15 || !std::all_of(name.begin(), name.end(), valid_team_char))
+          return send(ep, "(error illegal_coachname_or_too_long_coachname)");
+      } else if (o.head() == "version" && o.size() == 2 && o[1].as_double()) {
+        version = *o[1].as_double();
+      } else {
+        return send(ep, "(error illegal_command_form)");
+      }
+    }
+    sim::World& W = w();
+    int side = -1;
+    for (int t = 0; t < 2; ++t)
+      if (!W.teams[static_cast<std::size_t>(t)].name.empty() && W.teams[static_cast<std::size_t>(t)].name == team) side = t;
+    if (side < 0) return send(ep, "(error no_such_team)");
+    if (coach_ep[static_cast<std::size_t>(side)]) return send(ep, "(error already_have_coach)");
+    if (version < 5 || sim::protocol_of(version) > 19) return send(ep, "(error illegal_client_version)");
+    accept(ep, ClientKind::OnlineCoach, side, version);
+    coach_ep[static_cast<std::size_t>(side)] = ep;
+    coach_name[static_cast<std::size_t>(side)] = name;
+    auto& cs = W.coach_sensors[static_cast<std::size_t>(side)];
+    cs.connected = true;
+    cs.version = version;
+    cs.eye_on = false;
+    for (auto& m : sim::online_coach_init_replies(W, side)) send(ep, std::move(m));
+    log_recv(conns.at(ep), text);
+  }
+
+  void trainer_init(Endpoint ep, std::string_view text) {
+    if (!sp().coach && !sp().coach_w_referee) {
+      // Quirk (§1.7): anything but an init from an unknown address kicks off first.
+      if (!starts_with(text, "(init")) s.kick_off();
+      return send(ep, "(error connected_offline_coach_without_coach_mode)");
+    }
+    if (!starts_with(text, "(init")) {
+      s.kick_off();
+      return send(ep, "(error illegal_command_form)");
+    }
+    if (trainer_ep) return send(ep, "(error already_have_offline_coach)");
+    auto doc = sexp::parse(text);
+    double version = 3.0;
+    if (doc && doc->size() == 1)
+      if (auto vv = (*doc)[0].find("version"); vv && vv.size() == 2 && vv[1].as_double()) version = *vv[1].as_double();
+    accept(ep, ClientKind::Trainer, 0, version);
+    trainer_ep = ep;
+    send(ep, "(init ok)");
+    send(ep, server_param_message(w().sp, std::clamp(sim::protocol_of(version), 8, 19)));
+    send(ep, player_param_message(w().pp, std::clamp(sim::protocol_of(version), 8, 19)));
+    for (int i = 0; i < w().num_types; ++i)
+      send(ep, player_type_message(w().types[static_cast<std::size_t>(i)], std::clamp(sim::protocol_of(version), 8, 19)));
+    log_recv(conns.at(ep), text);
+  }
+
+  // ---------------------------------------------------------------- coach commands
+  std::string team_names_text() const {
+    const sim::World& W = s.w_;
+    std::string r = "(ok team_names";
+    if (!W.teams[0].name.empty()) r += " (team l " + W.teams[0].name + ")";
+    if (!W.teams[1].name.empty()) r += " (team r " + W.teams[1].name + ")";
+    return r + ")";
+  }
+  std::string check_ball_text() const {
+    const sim::World& W = s.w_;
+    // Position of the ball relative to the field: in_field / goal_l / goal_r / out_of_field.
+    const double x = W.ball.pos.x, y = W.ball.pos.y;
+    std::string where = "in_field";
+    if (std::abs(x) > 52.5 + 0.085 || std::abs(y) > 34.0 + 0.085) {
+      where = "out_of_field";
+      if (std::abs(y) < W.sp.goal_width / 2 && std::abs(x) < 52.5 + 2.44) where = x < 0 ? "goal_l" : "goal_r";
+    }
+    return "(ok check_ball " + std::to_string(W.time) + " " + where + ")";
+  }
+
+  void coach_change_type(Conn& c, const sexp::View& v) {
+    sim::World& W = w();
+    const int side = c.slot;
+    const sim::Side sd = side == 0 ? sim::kLeft : sim::kRight;
+    sim::Team& team = W.teams[static_cast<std::size_t>(side)];
+    if (v.size() != 3 || !v[1].as_int()) return send(c.ep, "(error illegal_command_form)");
+    const int unum = static_cast<int>(*v[1].as_int());
+    if (W.mode == PlayMode::PlayOn) return send(c.ep, "(warning cannot_sub_while_playon)");
+    if (v[2].text() == "goalie") {
+      if (unum < 1 || unum > 11 || !W.player(sim::player_index(sd, unum)).enabled)
+        return send(c.ep, "(warning no_such_player)");
+      for (int u = 1; u <= 11; ++u) {
+        const sim::Player& p = W.player(sim::player_index(sd, u));
+        if (p.enabled && p.goalie) return send(c.ep, "(error goalie_already_exists)");
+      }
+      sim::Player& p = W.player(sim::player_index(sd, unum));
+      p.goalie = true;
+      p.state |= sim::state::kGoalie;
+      send(c.ep, "(ok change_player_type " + std::to_string(unum) + " goalie)");
+      return;
+    }
+    if (!v[2].as_int()) return send(c.ep, "(error illegal_command_form)");
+    const int type = static_cast<int>(*v[2].as_int());
+    const int total = W.sp.nr_normal_halfs * W.sp.half_time_cycles() + W.sp.nr_extra_halfs * W.sp.extra_half_time_cycles();
+    if (W.time > 0 && W.time >= total) return send(c.ep, "(warning cannot_sub_while_penalty_shootouts)");
+    if (team.subs_used >= W.pp.subs_max && W.time > 0) return send(c.ep, "(warning no_subs_left)");
+    if (type < 0 || type >= W.num_types) return send(c.ep, "(error out_of_range_player_type)");
+    if (!(type == 0 && W.pp.allow_mult_default_type) && team.type_used[static_cast<std::size_t>(type)] >= W.pp.pt_max) {
+      // counted below by players currently of that type
+    }
+    if (unum < 1 || unum > 11 || !ever_connected[static_cast<std::size_t>(sim::player_index(sd, unum))])
+      return send(c.ep, "(warning no_such_player)");
+    const int idx = sim::player_index(sd, unum);
+    if (!(type == 0 && W.pp.allow_mult_default_type)) {
+      int count = 0;
+      for (int u = 1; u <= 11; ++u) {
+        const int j = sim::player_index(sd, u);
+        if (j != idx && ever_connected[static_cast<std::size_t>(j)] && W.player(j).type == type) ++count;
+      }
+      if (count >= W.pp.pt_max) return send(c.ep, "(warning max_of_that_type_on_field)");
+    }
+    sim::substitute_player(W, idx, type);
+    W.player(idx).substituted = true;
+    ++team.type_used[static_cast<std::size_t>(type)];
+    if (W.time > 0) ++team.subs_used;
+    send(c.ep, "(ok change_player_type " + std::to_string(unum) + " " + std::to_string(type) + ")");
+    send_all(sim::change_player_type_notifications(W, idx));
+    board("(change_player_type " + std::string(side == 0 ? "l" : "r") + " " + std::to_string(unum) + " " +
+          std::to_string(type) + ")");
+  }
+
+  bool freeform_allowed() const {
+    const sim::World& W = s.w_;
+    if (W.mode != PlayMode::PlayOn) return true;
+    const int since = W.time - W.referee.last_playon_start;
+    return since > W.sp.freeform_wait_period && since % W.sp.freeform_wait_period < W.sp.freeform_send_period;
+  }
+
+  void online_coach_command(Conn& c, std::string_view text) {
+    log_recv(c, text);
+    auto doc = sexp::parse(text);
+    if (!doc) return send(c.ep, "(error illegal_command_form)");
+    sim::World& W = w();
+    auto& cs = W.coach_sensors[static_cast<std::size_t>(c.slot)];
+    for (std::size_t k = 0; k < doc->size(); ++k) {
+      const sexp::View v = (*doc)[k];
+      const std::string_view h = v.head();
+      if (h == "done") {
+        c.done = true;
+      } else if (h == "eye" && v.size() == 2) {
+        cs.eye_on = v[1].text() == "on";
+        send(c.ep, std::string("(ok eye ") + (cs.eye_on ? "on" : "off") + ")");
+      } else if (h == "look") {
+        send(c.ep, sim::see_global_message(W, c.slot, true));
+      } else if (h == "team_names") {
+        send(c.ep, team_names_text());
+      } else if (h == "check_ball") {
+        send(c.ep, check_ball_text());
+      } else if (h == "change_player_type") {
+        coach_change_type(c, v);
+      } else if (h == "say" && v.size() == 2 && v[1].is_list()) {
+        const sexp::View m = v[1];
+        const bool freeform = m.head() == "freeform";
+        if (freeform) {
+          if (!freeform_allowed()) {
+            send(c.ep, "(error cannot_say_freeform_while_playon)");
+            continue;
+          }
+          if (W.mode == PlayMode::PlayOn && freeform_left[static_cast<std::size_t>(c.slot)] <= 0) {
+            send(c.ep, "(error said_too_many_freeform_messages)");
+            continue;
+          }
+          if (W.mode == PlayMode::PlayOn) --freeform_left[static_cast<std::size_t>(c.slot)];
+        }
+        clang_queue.push_back(QueuedClang{c.slot, W.time, sexp::to_text(m)});
+        send(c.ep, "(ok say)");
+      } else if (h == "say") {
+        send(c.ep, "(error could_not_parse_say)");
+      } else if (h == "team_graphic") {
+        if (v.size() == 2 && v[1].is_list() && v[1].size() >= 2 && v[1][0].as_int() && v[1][1].as_int())
+          send(c.ep, "(ok team_graphic " + std::string(v[1][0].text()) + " " + std::string(v[1][1].text()) + ")");
+        else
+          send(c.ep, "(error illegal_command_form)");
+      } else if (h == "bye") {
+        coach_ep[static_cast<std::size_t>(c.slot)].reset();
+        cs.connected = false;
+        cs.eye_on = false;
+        c.gone = true;
+        return;
+      } else if (h == "compression") {
+        send(c.ep, "(warning compression_unsupported)");
+      } else {
+        send(c.ep, "(error unknown_command)");
+      }
+    }
+  }
+
+  void trainer_command(Conn& c, std::string_view text) {
+    log_recv(c, text);
+    auto doc = sexp::parse(text);
+    if (!doc) return send(c.ep, "(error illegal_command_form)");
+    sim::World& W = w();
+    for (std::size_t k = 0; k < doc->size(); ++k) {
+      const sexp::View v = (*doc)[k];
+      const std::string_view h = v.head();
+      sim::Outbox out;
+      if (h == "done") {
+        c.done = true;
+      } else if (h == "start") {
+        s.kick_off();
+        send(c.ep, "(ok start)");
+      } else if (h == "change_mode" && v.size() == 2) {
+        auto m = sim::play_mode_from_name(v[1].text());
+        if (!m) {
+          send(c.ep, "(error illegal_mode)");
+        } else {
+          sim::referee::change_play_mode(W, out, *m);
+          send(c.ep, "(ok change_mode)");
+        }
+      } else if (h == "move" && v.size() >= 4 && v[1].is_list()) {
+        const sexp::View obj = v[1];
+        std::vector<double> nums;
+        for (std::size_t i = 2; i < v.size(); ++i)
+          if (auto d = v[i].as_double()) nums.push_back(*d);
+        if (nums.size() != v.size() - 2 || nums.size() == 4 || nums.size() < 2 || nums.size() > 5) {
+          send(c.ep, "(error illegal_command_form)");
+          continue;
+        }
+        if (obj.head() == "ball") {
+          W.ball.pos = {nums[0], nums[1]};
+          W.ball.vel = nums.size() == 5 ? Vec2{nums[3], nums[4]} : Vec2{0, 0};
+          W.ball.acc = {0, 0};
+          W.ball_catcher = -1;
+          send(c.ep, "(ok move)");
+        } else if (obj.head() == "player" && obj.size() == 3 && obj[2].as_int()) {
+          int side = -1;
+          for (int t = 0; t < 2; ++t)
+            if (!W.teams[static_cast<std::size_t>(t)].name.empty() && W.teams[static_cast<std::size_t>(t)].name == obj[1].text()) side = t;
+          const int unum = static_cast<int>(*obj[2].as_int());
+          if (side < 0 || unum < 1 || unum > 11) {
+            send(c.ep, "(error illegal_object_form)");
+            continue;
+          }
+          sim::Player& p = W.player(sim::player_index(side == 0 ? sim::kLeft : sim::kRight, unum));
+          p.pos = {nums[0], nums[1]};
+          if (nums.size() >= 3) p.body = p.pending_body = std::clamp(nums[2], -180.0, 180.0);
+          if (nums.size() == 5) p.vel = {nums[3], nums[4]};
+          sim::resolve_collisions(W, out);
+          send(c.ep, "(ok move)");
+        } else {
+          send(c.ep, "(error illegal_object_form)");
+        }
+      } else if (h == "look") {
+        send(c.ep, sim::see_global_message(W, -1, true));
+      } else if (h == "team_names") {
+        send(c.ep, team_names_text());
+      } else if (h == "recover") {
+        for (int i = 0; i < sim::kNumPlayers; ++i)
+          if (W.player(i).enabled) sim::recover_all(W, i);
+        send(c.ep, "(ok recover)");
+      } else if (h == "check_ball") {
+        send(c.ep, check_ball_text());
+      } else if (h == "say" && v.size() >= 2) {
+        std::string msg = v[1].is_string() ? std::string(v[1].text()) : sexp::to_text(v[1]);
+        if (static_cast<int>(msg.size()) > W.sp.say_coach_msg_size) msg.resize(static_cast<std::size_t>(W.sp.say_coach_msg_size));
+        send_all(sim::offline_coach_say(W, msg));
+        send(c.ep, "(ok say)");
+      } else if (h == "ear" && v.size() == 2) {
+        send(c.ep, "(ok ear " + std::string(v[1].text()) + ")");
+      } else if (h == "eye" && v.size() == 2) {
+        c.eye = v[1].text() == "on";
+        send(c.ep, std::string("(ok eye ") + (c.eye ? "on" : "off") + ")");
+      } else if (h == "change_player_type" && v.size() == 4 && v[2].as_int() && v[3].as_int()) {
+        int side = -1;
+        for (int t = 0; t < 2; ++t)
+          if (!W.teams[static_cast<std::size_t>(t)].name.empty() && W.teams[static_cast<std::size_t>(t)].name == v[1].text()) side = t;
+        const int unum = static_cast<int>(*v[2].as_int());
+        const int type = static_cast<int>(*v[3].as_int());
+        if (side < 0) {
+          send(c.ep, "(warning no_team_found)");
+        } else if (type < 0 || type >= W.num_types) {
+          send(c.ep, "(error out_of_range_player_type)");
+        } else if (unum < 1 || unum > 11 || !ever_connected[static_cast<std::size_t>(sim::player_index(side == 0 ? sim::kLeft : sim::kRight, unum))]) {
+          send(c.ep, "(warning no_such_player)");
+        } else {
+          const int idx = sim::player_index(side == 0 ? sim::kLeft : sim::kRight, unum);
+          sim::substitute_player(W, idx, type);
+          send(c.ep, "(ok change_player_type " + std::string(v[1].text()) + " " + std::to_string(unum) + " " +
+                         std::to_string(type) + ")");
+          send_all(sim::change_player_type_notifications(W, idx));
+        }
+      } else if (h == "compression") {
+        send(c.ep, "(warning compression_unsupported)");
+      } else if (h == "bye") {
+        trainer_ep.reset();
+        c.gone = true;
+        return;
+      } else {
+        send(c.ep, "(error unknown_command)");
+      }
+      handle(out);
+    }
+  }
+
+  void monitor_command(Conn& c, std::string_view text) {
+    auto doc = sexp::parse(text);
+    if (!doc || doc->size() == 0) return board("(error illegal_command_form)");
+    const sexp::View v = (*doc)[0];
+    const std::string_view h = v.head();
+    sim::World& W = w();
+    sim::Outbox out;
+    if (h == "dispstart") {
+      s.kick_off();
+    } else if (h == "dispbye") {
+      monitors.erase(std::remove(monitors.begin(), monitors.end(), c.ep), monitors.end());
+      c.gone = true;
+    } else if (h == "dispfoul" && v.size() == 4 && v[1].as_double() && v[2].as_double() && v[3].as_int()) {
+      const Vec2 pos = sim::referee::truncate_to_pitch(Vec2{*v[1].as_double() / 16.0, *v[2].as_double() / 16.0});
+      const long long sd = *v[3].as_int();
+      if (sd == 0) {
+        sim::referee::drop_ball(W, out, pos);
+      } else {
+        sim::referee::place_ball(W, out, sd == 1 ? PlayMode::FreeKick_l : PlayMode::FreeKick_r, sd == 1 ? 1 : -1, pos);
+        sim::referee::place_players_in_field(W);
+      }
+    } else if (h == "dispdiscard" && v.size() == 3 && v[1].as_int() && v[2].as_int()) {
+      const int idx = sim::player_index(*v[1].as_int() == 1 ? sim::kLeft : sim::kRight, static_cast<int>(std::clamp<long long>(*v[2].as_int(), 1, 11)));
+      sim::disable_player(W, idx);
+      W.player(idx).state |= sim::state::kDiscard;
+      drop_player(idx);
+    } else {
+      board("(error illegal_command_form)");
+    }
+    handle(out);
+  }
+
+  // ---------------------------------------------------------------- receive phase
+  void receive_phase() {
+    sim::World& W = w();
+    // Known players, in a shuffled order, all pending datagrams of one at a time.
+    std::vector<Endpoint> players;
+    for (int i = 0; i < sim::kNumPlayers; ++i)
+      if (const auto& ep = player_ep[static_cast<std::size_t>(i)]; ep && !conns.at(*ep).inbox.empty()) players.push_back(*ep);
+    std::shuffle(players.begin(), players.end(), recv_rng.engine());
+    sim::Outbox out;
+    for (Endpoint ep : players) {
+      Conn& c = conns.at(ep);
+      while (!c.inbox.empty() && !c.gone) {
+        const std::string text = std::move(c.inbox.front());
+        c.inbox.pop_front();
+        log_recv(c, text);
+        sim::apply_player_datagram(W, c.slot, text, out);
+        handle(out);
+      }
+    }
+    for (Endpoint m : std::vector<Endpoint>(monitors)) {
+      Conn& c = conns.at(m);
+      while (!c.inbox.empty() && !c.gone) {
+        const std::string text = std::move(c.inbox.front());
+        c.inbox.pop_front();
+        monitor_command(c, text);
+      }
+    }
+    process_fresh(ServerPort::Player);
+    for (int side = 0; side < 2; ++side)
+      if (const auto ep = coach_ep[static_cast<std::size_t>(side)]) {
+        Conn& c = conns.at(*ep);
+        while (!c.inbox.empty() && !c.gone) {
+          const std::string text = std::move(c.inbox.front());
+          c.inbox.pop_front();
+          online_coach_command(c, text);
+        }
+      }
+    process_fresh(ServerPort::OnlineCoach);
+    if (trainer_ep) {
+      Conn& c = conns.at(*trainer_ep);
+      while (!c.inbox.empty() && !c.gone) {
+        const std::string text = std::move(c.inbox.front());
+        c.inbox.pop_front();
+        trainer_command(c, text);
+      }
+    }
+    process_fresh(ServerPort::Trainer);
+    // Remove gone clients.
+    for (auto it = conns.begin(); it != conns.end();) {
+      if (it->second.gone && it->second.inbox.empty()) it = conns.erase(it);
+      else ++it;
+    }
+  }
+
+  void process_fresh(ServerPort port) {
+    std::vector<Fresh> mine;
+    std::vector<Fresh> rest;
+    for (auto& f : fresh) (f.port == port ? mine : rest).push_back(std::move(f));
+    fresh = std::move(rest);
+    for (const Fresh& f : mine) {
+      const std::string_view t = strip_nul(f.text);
+      auto it = conns.find(f.ep);
+      if (it != conns.end() && !it->second.gone) {
+        // A known client on the shared port (§1.1).
+        if (it->second.version >= 8 || it->second.kind == ClientKind::Monitor) {
+          send(f.ep, "(error only_init_allowed_on_init_port)");
+        } else {
+          it->second.inbox.emplace_back(t);
+        }
+        continue;
+      }
+      if (port == ServerPort::Player) {
+        if (starts_with(t, "(dispinit")) monitor_init(f.ep, t);
+        else if (starts_with(t, "(init")) player_init(f.ep, t);
+        else if (starts_with(t, "(reconnect")) player_reconnect(f.ep, t);
+        else send(f.ep, "(error unknown_command)");
+      } else if (port == ServerPort::OnlineCoach) {
+        coach_init(f.ep, t);
+      } else {
+        trainer_init(f.ep, t);
+      }
+    }
+  }
+
+  // ---------------------------------------------------------------- timers
+  void release_clang() {
+    sim::World& W = w();
+    std::vector<QueuedClang> keep;
+    for (auto& q : clang_queue) {
+      if (W.mode != PlayMode::PlayOn || W.time - q.received >= W.sp.clang_mess_delay)
+        send_all(sim::online_coach_message(W, q.side, q.msg, W.time));
+      else
+        keep.push_back(std::move(q));
+    }
+    clang_queue = std::move(keep);
+  }
+
+  void do_step() {
+    sim::World& W = w();
+    release_clang();
+    for (auto& [ep, c] : conns) c.done = false;
+    sim::Outbox out;
+    sim::step(W, out);
+    handle(out);
+    // Freeform allowance refill at every end of a normal half (§1.5b item 5).
+    const int ht = W.sp.half_time_cycles();
+    if (W.stoppage_time == 0 && W.time > 0 && W.sp.nr_normal_halfs > 0 && ht > 0 &&
+        W.time % (W.sp.nr_normal_halfs * ht) == 0)
+      for (auto& f : freeform_left)
+        if (f > 0) f += W.sp.say_coach_cnt_max;
+    write_step_records();
+    for (auto& p : W.players) p.done = false;
+    if (W.sp.auto_mode) {
+      const auto act = sim::referee::auto_mode_after_step(W, out, s.connected_players());
+      handle(out);
+      if (act == sim::referee::AutoAction::GameOver) s.finished_ = true;
+    } else if (s.opts_.stop_at_time_over && W.mode == PlayMode::TimeOver) {
+      s.finished_ = true;
+    }
+    last_step_ms = s.now_ms_;
+    synch_see_sent = false;
+  }
+
+  void sense_body() {
+    sim::Deliveries d;
+    sim::sense_body_phase(w(), d);
+    send_all(std::move(d));
+  }
+
+  void synch_visuals() {
+    sim::Deliveries d;
+    sim::synch_visual_phase(w(), d);
+    send_all(std::move(d));
+  }
+
+  void async_visuals() {
+    sim::Deliveries d;
+    sim::async_visual_phase(w(), d);
+    send_all(std::move(d));
+  }
+
+  void coach_visuals() {
+    sim::Deliveries d;
+    sim::coach_visual_phase(w(), d);
+    send_all(std::move(d));
+    if (trainer_ep && conns.at(*trainer_ep).eye) send(*trainer_ep, sim::see_global_message(w(), -1));
+  }
+
+  void start_think() {
+    awaited_players.clear();
+    awaited_coaches.clear();
+    for (int i = 0; i < sim::kNumPlayers; ++i) {
+      const sim::Player& p = w().player(i);
+      if (player_ep[static_cast<std::size_t>(i)] && p.connected && p.enabled) {
+        awaited_players.push_back(i);
+        send_player(i, "(think)");
+      }
+    }
+    for (int side = 0; side < 2; ++side)
+      if (coach_ep[static_cast<std::size_t>(side)] && w().coach_sensors[static_cast<std::size_t>(side)].eye_on) {
+        awaited_coaches.push_back(*coach_ep[static_cast<std::size_t>(side)]);
+        send(*coach_ep[static_cast<std::size_t>(side)], "(think)");
+      }
+    if (trainer_ep && conns.at(*trainer_ep).eye) {
+      awaited_coaches.push_back(*trainer_ep);
+      send(*trainer_ep, "(think)");
+    }
+    s.thinking_ = true;
+  }
+
+  bool barrier_met() const {
+    for (int i : awaited_players) {
+      const sim::Player& p = s.w_.player(i);
+      if (!player_ep[static_cast<std::size_t>(i)] || !p.connected || !p.enabled) continue;
+      if (!p.done) return false;
+    }
+    for (Endpoint ep : awaited_coaches) {
+      auto it = conns.find(ep);
+      if (it == conns.end() || it->second.gone) continue;
+      if (!it->second.done) return false;
+    }
+    return true;
+  }
+};
+
+// ==================================================================================== Stadium
+
+Stadium::Stadium(StadiumOptions opts) : opts_(std::move(opts)) {
+  sim::init_world(w_, opts_.sp, opts_.pp, nullptr, opts_.seed);
+  sim::referee::init(w_);
+  w_.teams[0].score = w_.sp.start_goal_l;
+  w_.teams[1].score = w_.sp.start_goal_r;
+  impl_ = std::make_unique<Impl>(*this);
+  impl_->freeform_left = {w_.sp.say_coach_cnt_max, w_.sp.say_coach_cnt_max};
+  impl_->open_logs();
+}
+
+Stadium::~Stadium() { close(); }
+
+void Stadium::receive(Endpoint from, ServerPort port, bool own_socket, std::string_view text) {
+  const std::string_view t = strip_nul(text);
+  if (own_socket) {
+    auto it = impl_->conns.find(from);
+    if (it != impl_->conns.end() && !it->second.gone) {
+      it->second.inbox.emplace_back(t);
+      return;
+    }
+  }
+  impl_->fresh.push_back(Fresh{from, port, std::string(t)});
+}
+
+void Stadium::receive_phase() { impl_->receive_phase(); }
+
+void Stadium::disconnect(Endpoint ep) {
+  auto it = impl_->conns.find(ep);
+  if (it == impl_->conns.end()) return;
+  Conn& c = it->second;
+  if (c.kind == ClientKind::Player) {
+    sim::disable_player(w_, c.slot);
+    impl_->drop_player(c.slot);
+  } else if (c.kind == ClientKind::OnlineCoach) {
+    impl_->coach_ep[static_cast<std::size_t>(c.slot)].reset();
+    w_.coach_sensors[static_cast<std::size_t>(c.slot)].connected = false;
+  } else if (c.kind == ClientKind::Trainer) {
+    impl_->trainer_ep.reset();
+  } else if (c.kind == ClientKind::Monitor) {
+    auto& m = impl_->monitors;
+    m.erase(std::remove(m.begin(), m.end(), ep), m.end());
+  }
+  impl_->conns.erase(it);
+}
+
+void Stadium::tick() {
+  if (finished_ || thinking_) return;
+  Impl& I = *impl_;
+  const ServerParams& p = w_.sp;
+  const int f = I.slow();
+  now_ms_ += 10;
+  const std::int64_t t = now_ms_;
+  const std::int64_t sim_step = static_cast<std::int64_t>(p.simulator_step) * f;
+  if (!p.synch_mode && t % std::max(1, p.recv_step) == 0) I.receive_phase();
+  if (sim_step > 0 && t % sim_step == 0) I.do_step();
+  if (finished_) return;
+  const std::int64_t sb = static_cast<std::int64_t>(p.sense_body_step) * f;
+  if (sb > 0 && t % sb == 0) I.sense_body();
+  const double vis = p.send_step * f * 0.25;
+  if (vis > 0 && static_cast<double>(t) >= I.next_async_vis) {
+    I.async_visuals();
+    I.next_async_vis = (std::floor(static_cast<double>(t) / vis) + 1.0) * vis;
+  }
+  if (!I.synch_see_sent && t >= I.last_step_ms + static_cast<std::int64_t>(p.synch_see_offset) * f) {
+    I.synch_visuals();
+    I.synch_see_sent = true;
+  }
+  const std::int64_t cv = static_cast<std::int64_t>(p.send_vi_step) * f;
+  if (cv > 0 && t % cv == 0) I.coach_visuals();
+  if (p.synch_mode && sim_step > 0 && t % sim_step == (static_cast<std::int64_t>(p.synch_offset) * f) % sim_step)
+    I.start_think();
+}
+
+bool Stadium::barrier_met() const { return impl_->barrier_met(); }
+
+void Stadium::end_think(bool timed_out) {
+  if (!thinking_) return;
+  thinking_ = false;
+  if (timed_out && !impl_->barrier_met()) {
+    ++missed_total_;
+    if (++impl_->consecutive_missed > 20 && w_.time > 0) finished_ = true;
+  } else {
+    impl_->consecutive_missed = 0;
+  }
+}
+
+void Stadium::kick_off() {
+  sim::Outbox out;
+  sim::referee::kick_off(w_, out);
+  impl_->handle(out);
+}
+
+std::vector<Datagram> Stadium::take_outgoing() {
+  std::vector<Datagram> out;
+  out.swap(outgoing_);
+  return out;
+}
+
+ClientKind Stadium::kind_of(Endpoint ep) const {
+  auto it = impl_->conns.find(ep);
+  return it == impl_->conns.end() || it->second.gone ? ClientKind::None : it->second.kind;
+}
+
+int Stadium::connected_players() const {
+  int n = 0;
+  for (int i = 0; i < sim::kNumPlayers; ++i)
+    if (impl_->player_ep[static_cast<std::size_t>(i)] && w_.player(i).connected) ++n;
+  return n;
+}
+
+std::optional<Endpoint> Stadium::player_endpoint(int index) const {
+  if (index < 0 || index >= sim::kNumPlayers) return std::nullopt;
+  return impl_->player_ep[static_cast<std::size_t>(index)];
+}
+
+LogPaths Stadium::close() {
+  Impl& I = *impl_;
+  if (I.closed) return I.paths;
+  I.closed = true;
+  const ServerParams& p = w_.sp;
+  const std::string match = I.side_part(0) + "-vs-" + I.side_part(1);
+  if (I.rcg.is_open()) {
+    log::MsgRecord m{w_.time, -1, 1, "(result " + opts_.result_date + " " + match + ")"};
+    I.rcg.line(log::format_msg(m));
+    I.rcg.line(log::format_team(I.team_record()));
+    const std::string from = I.rcg.path();
+    I.rcg.close();
+    std::string to = from;
+    if (!p.game_log_fixed) {
+      to = join_dir(p.game_log_dir, (p.game_log_dated ? opts_.log_date : std::string()) + match + ".rcg" +
+                                        (p.game_log_compression > 0 ? ".gz" : ""));
+      std::error_code ec;
+      std::filesystem::rename(from, to, ec);
+      if (ec) to = from;
+    }
+    I.paths.rcg = to;
+  }
+  if (I.rcl.is_open()) {
+    const std::string from = I.rcl.path();
+    I.rcl.close();
+    std::string to = from;
+    if (!p.text_log_fixed) {
+      to = join_dir(p.text_log_dir, (p.text_log_dated ? opts_.log_date : std::string()) + match + ".rcl" +
+                                        (p.text_log_compression > 0 ? ".gz" : ""));
+      std::error_code ec;
+      std::filesystem::rename(from, to, ec);
+      if (ec) to = from;
+    }
+    I.paths.rcl = to;
+  }
+  return I.paths;
+}
+
+}  // namespace gliders::server
