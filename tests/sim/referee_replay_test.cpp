@@ -136,50 +136,11 @@ double contact_accel(const World& w, int i, const Contact& c) {
                    (1.0 - 0.25 * dir_diff / 180.0 - 0.25 * dist_ball / t.kickable_margin));
 }
 
-ReplayResult replay(const log::Game& g, const ContactMap& contacts) {
-  ReplayResult res;
-  ServerParams sp = ServerParams::defaults();
-  sp.nr_extra_halfs = 0;
-  sp.penalty_shoot_outs = false;
-  World w = test::make_world(sp);
-  if (g.server_param) {
-    if (auto v = g.server_param->number("ball_size")) w.sp.ball_size = *v;
-    if (auto v = g.server_param->number("ball_decay")) w.sp.ball_decay = *v;
-    if (auto v = g.server_param->number("half_time")) w.sp.half_time = static_cast<int>(*v);
-  }
-  for (const log::ParamRecord& t : g.player_types) {
-    const auto id = t.number("id");
-    if (!id || *id < 0 || *id >= kMaxPlayerTypes) continue;
-    PlayerType& pt = w.types[static_cast<std::size_t>(*id)];
-    if (auto v = t.number("player_size")) pt.player_size = *v;
-    if (auto v = t.number("kickable_margin")) pt.kickable_margin = *v;
-    if (auto v = t.number("kick_power_rate")) pt.kick_power_rate = *v;
-    pt.foul_detect_probability = 0.0;  // fouls are not replayed (their detection is random)
-  }
-  for (const log::PlayModeRecord& r : g.playmodes) {
-    const auto m = play_mode_from_name(r.name);
-    if (m && is_out_of_play_call(*m)) res.logged.insert({r.cycle, static_cast<int>(*m)});
-  }
-
-  Outbox out;
-  std::map<int, int> contact_sides;  // cycle -> bit 1 left / bit 2 right played the ball
-  for (std::size_t k = 1; k < g.frames.size(); ++k) {
-    const log::Frame& prev = g.frames[k - 1];
-    const log::Frame& cur = g.frames[k];
-    // A step in play advances the cycle; a stoppage called in the receive phase (offside)
-    // repeats the cycle. Skip the stoppage repeats and the half-time gap.
-    const bool advance = cur.cycle == prev.cycle + 1;
-    const PlayMode logged_prev = static_cast<PlayMode>(prev.playmode);
-    if (!advance && (cur.cycle != prev.cycle || is_kick_forbidden_mode(logged_prev))) continue;
-    // Keep our mode in step with the log (the hooks reset their bookkeeping as in the server).
-    load_state(w, prev);
-    w.time = prev.cycle;
-    w.stoppage_time = 0;
-    if (w.mode != logged_prev) referee::change_play_mode(w, out, logged_prev);
-    load_state(w, prev);  // the mode change may have relocated players: back to the log
-    w.referee.touch_prev_ball = w.ball.pos;
-    // Receive phase between the two shows: successful kicks and tackles (counter increments,
-    // kickable / no TACKLE_FAULT), in the arrival order of the rcl with their accelerations.
+/// The receive phase between two shows: successful kicks and tackles (counter increments,
+/// kickable / no TACKLE_FAULT) in the arrival order of the rcl with their accelerations, then
+/// successful catches (CATCH without CATCH_FAULT).
+void receive_phase(World& w, Outbox& out, const log::Frame& prev, const log::Frame& cur,
+                   const ContactMap& contacts, std::map<int, int>& contact_sides) {
     const auto ct = contacts.find({prev.cycle, prev.stoppage});
     struct Touch {
       int order, index;
@@ -209,6 +170,7 @@ ReplayResult replay(const log::Game& g, const ContactMap& contacts) {
     }
     std::sort(touches.begin(), touches.end(), [](const Touch& x, const Touch& y) { return x.order < y.order; });
     for (const Touch& t : touches) {
+      w.ball_catcher = -1;  // Stadium::kickTaken / tackleTaken
       if (t.tackle) referee::on_tackle(w, out, t.index, t.accel, false);
       else referee::on_kick(w, out, t.index, t.accel);
       contact_sides[w.time] |= (t.index < kTeamSize ? 1 : 2);
@@ -221,6 +183,64 @@ ReplayResult replay(const log::Game& g, const ContactMap& contacts) {
         referee::on_ball_caught(w, out, i);
       }
     }
+}
+
+/// A World with the log's parameters and player types (fouls off: their detection is random).
+World replay_world(const log::Game& g) {
+  ServerParams sp = ServerParams::defaults();
+  sp.nr_extra_halfs = 0;  // the fixtures' options
+  sp.penalty_shoot_outs = false;
+  World w = test::make_world(sp);
+  if (g.server_param) {
+    if (auto v = g.server_param->number("ball_size")) w.sp.ball_size = *v;
+    if (auto v = g.server_param->number("ball_decay")) w.sp.ball_decay = *v;
+    if (auto v = g.server_param->number("half_time")) w.sp.half_time = static_cast<int>(*v);
+  }
+  for (const log::ParamRecord& t : g.player_types) {
+    const auto id = t.number("id");
+    if (!id || *id < 0 || *id >= kMaxPlayerTypes) continue;
+    PlayerType& pt = w.types[static_cast<std::size_t>(*id)];
+    if (auto v = t.number("player_size")) pt.player_size = *v;
+    if (auto v = t.number("kickable_margin")) pt.kickable_margin = *v;
+    if (auto v = t.number("kick_power_rate")) pt.kick_power_rate = *v;
+    pt.foul_detect_probability = 0.0;
+  }
+  return w;
+}
+
+/// The ball position the referee saw in the step from `prev` to `cur` (see the file comment).
+Vec2 ball_before_analysis(const World& w, const log::Frame& prev, const log::Frame& cur) {
+  const Vec2 pv{cur.ball.vx, cur.ball.vy};
+  if (pv.x != 0.0 || pv.y != 0.0) return Vec2{prev.ball.x, prev.ball.y} + pv / w.sp.ball_decay;
+  return Vec2{prev.ball.x + prev.ball.vx, prev.ball.y + prev.ball.vy};
+}
+
+ReplayResult replay(const log::Game& g, const ContactMap& contacts) {
+  ReplayResult res;
+  World w = replay_world(g);
+  for (const log::PlayModeRecord& r : g.playmodes) {
+    const auto m = play_mode_from_name(r.name);
+    if (m && is_out_of_play_call(*m)) res.logged.insert({r.cycle, static_cast<int>(*m)});
+  }
+
+  Outbox out;
+  std::map<int, int> contact_sides;  // cycle -> bit 1 left / bit 2 right played the ball
+  for (std::size_t k = 1; k < g.frames.size(); ++k) {
+    const log::Frame& prev = g.frames[k - 1];
+    const log::Frame& cur = g.frames[k];
+    // A step in play advances the cycle; a stoppage called in the receive phase (offside)
+    // repeats the cycle. Skip the stoppage repeats and the half-time gap.
+    const bool advance = cur.cycle == prev.cycle + 1;
+    const PlayMode logged_prev = static_cast<PlayMode>(prev.playmode);
+    if (!advance && (cur.cycle != prev.cycle || is_kick_forbidden_mode(logged_prev))) continue;
+    // Keep our mode in step with the log (the hooks reset their bookkeeping as in the server).
+    load_state(w, prev);
+    w.time = prev.cycle;
+    w.stoppage_time = 0;
+    if (w.mode != logged_prev) referee::change_play_mode(w, out, logged_prev);
+    load_state(w, prev);  // the mode change may have relocated players: back to the log
+    w.referee.touch_prev_ball = w.ball.pos;
+    receive_phase(w, out, prev, cur, contacts, contact_sides);
     if (w.mode != logged_prev && is_out_of_play_call(w.mode)) {
       res.ours.insert({prev.cycle, static_cast<int>(w.mode)});  // called in the receive phase
     }
@@ -291,6 +311,153 @@ Agreement report(const std::string& name, const ReplayResult& r) {
               name.c_str(), static_cast<int>(r.logged.size()), matched, ambiguous, missed, extra,
               r.drop_balls);
   return {matched, missed, extra, ambiguous};
+}
+
+/// Closed-loop prediction of every play-mode record: for each pair of consecutive shows, start
+/// from the logged mode and positions of the first, run the receive-phase hooks and the step's
+/// analysis (stoppage steps included), and compare our mode with the mode of the second show.
+/// Fouls are random (foul_detect_probability) and are not predicted; after a logged foul our
+/// mode is re-synchronised to the log, as after any disagreement.
+struct ModeAgreement {
+  std::map<std::string, std::pair<int, int>> by_mode;  ///< logged mode name -> (changes, predicted)
+  int changes = 0, predicted = 0, spurious = 0, fouls = 0;
+  std::vector<std::string> problems;
+};
+
+ModeAgreement replay_modes(const log::Game& g, const ContactMap& contacts) {
+  ModeAgreement res;
+  World w = replay_world(g);
+  Outbox out;
+  std::map<int, int> contact_sides;
+  for (std::size_t k = 1; k < g.frames.size(); ++k) {
+    const log::Frame& prev = g.frames[k - 1];
+    const log::Frame& cur = g.frames[k];
+    const PlayMode logged_prev = static_cast<PlayMode>(prev.playmode);
+    const PlayMode logged_cur = static_cast<PlayMode>(cur.playmode);
+    const bool half_time_gap = cur.cycle == prev.cycle + 2;  // no show for the half-time cycle
+    if (cur.cycle != prev.cycle && cur.cycle != prev.cycle + 1 && !half_time_gap) continue;
+    load_state(w, prev);
+    w.time = prev.cycle;
+    w.stoppage_time = prev.stoppage;
+    if (w.mode != logged_prev) {
+      referee::change_play_mode(w, out, logged_prev);
+      load_state(w, prev);
+    }
+    if (logged_prev != PlayMode::FreeKick_l && logged_prev != PlayMode::FreeKick_r) w.ball_catcher = -1;
+    w.referee.touch_prev_ball = w.ball.pos;
+    if (!is_kick_forbidden_mode(logged_prev)) receive_phase(w, out, prev, cur, contacts, contact_sides);
+    const bool logged_foul = logged_cur != logged_prev &&
+                             (logged_cur == PlayMode::FoulCharge_l || logged_cur == PlayMode::FoulCharge_r);
+    if (logged_foul && w.mode != logged_cur) {
+      // A foul the server detected by chance in this receive phase: take it from the log.
+      referee::change_play_mode(w, out, logged_cur);
+    }
+    const PlayMode step_mode = w.mode;
+    if (step_mode != PlayMode::TimeOver && step_mode != PlayMode::BeforeKickOff) {
+      for (int i = 0; i < kNumPlayers; ++i)
+        if (cur.players[static_cast<std::size_t>(i)].state & log::state::kBallCollide) referee::on_ball_touched(w, out, i);
+      for (int i = 0; i < kNumPlayers; ++i) {
+        const log::Player& lp = cur.players[static_cast<std::size_t>(i)];
+        w.player(i).pos = {lp.x, lp.y};
+      }
+      w.ball.pos = half_time_gap ? Vec2{prev.ball.x + prev.ball.vx, prev.ball.y + prev.ball.vy}
+                                 : ball_before_analysis(w, prev, cur);
+      w.ball.vel = {cur.ball.vx, cur.ball.vy};
+      if (w.ball_catcher >= 0) w.ball.pos = {cur.ball.x, cur.ball.y};  // held: in front of the goalie
+      if (is_stoppage_mode(step_mode)) {
+        ++w.stoppage_time;
+        referee::analyse(w, out);
+        if (w.mode != step_mode) ++w.time;
+      } else {
+        w.time = prev.cycle + 1;
+        w.stoppage_time = 0;
+        referee::analyse(w, out);
+      }
+    }
+    PlayMode ours = w.mode;
+    if (half_time_gap) {
+      // The step into the half-time cycle must have called half time (before_kick_off); the
+      // kick-off that follows comes from the auto-mode wait, outside the referee.
+      const std::string key = "half_time";
+      ++res.changes;
+      ++res.by_mode[key].first;
+      if (ours == PlayMode::BeforeKickOff && w.time == prev.cycle + 1) {
+        ++res.predicted;
+        ++res.by_mode[key].second;
+      } else {
+        res.problems.push_back("half time at " + std::to_string(prev.cycle + 1) + " not called");
+      }
+      referee::kick_off(w, out);
+      continue;
+    }
+    const bool logged_change = logged_cur != logged_prev;
+    const bool our_change = ours != logged_prev;
+    if (!logged_change && !our_change) continue;
+    if (logged_change && (logged_cur == PlayMode::FoulCharge_l || logged_cur == PlayMode::FoulCharge_r)) {
+      ++res.fouls;
+      continue;
+    }
+    const std::string name(play_mode_name(logged_cur));
+    if (logged_change) {
+      ++res.changes;
+      ++res.by_mode[name].first;
+      if (ours == logged_cur) {
+        ++res.predicted;
+        ++res.by_mode[name].second;
+      } else {
+        res.problems.push_back("cycle " + std::to_string(cur.cycle) + ": logged " + name + ", ours " +
+                               std::string(play_mode_name(ours)));
+      }
+    } else {
+      ++res.spurious;
+      res.problems.push_back("cycle " + std::to_string(cur.cycle) + ": we changed to " +
+                             std::string(play_mode_name(ours)) + ", log stays " + name);
+    }
+  }
+  return res;
+}
+
+void print_modes(const std::string& name, const ModeAgreement& a) {
+  for (const std::string& p : a.problems) std::printf("  %s: %s\n", name.c_str(), p.c_str());
+  std::string detail;
+  for (const auto& [mode, c] : a.by_mode) detail += " " + mode + " " + std::to_string(c.second) + "/" + std::to_string(c.first);
+  std::printf("[replay-modes] %s: %d of %d logged play-mode changes predicted at the same cycle, "
+              "%d spurious, %d random fouls not predicted;%s\n",
+              name.c_str(), a.predicted, a.changes, a.spurious, a.fouls, detail.c_str());
+}
+
+TEST(RefereeReplay, PhysicsFixtureEveryPlayModeChange) {
+  const std::string path = find_game("physics", "HELIOS_L");
+  ASSERT_FALSE(path.empty());
+  auto g = log::read_rcg(path);
+  ASSERT_TRUE(g.has_value()) << g.error().to_string();
+  const std::string rcl = path.substr(0, path.size() - 7) + ".rcl.gz";
+  const ModeAgreement a = replay_modes(*g, read_contacts(rcl, g->team_l()));
+  print_modes("physics", a);
+  ASSERT_GE(a.changes, 60);
+  EXPECT_EQ(a.predicted, a.changes);
+  EXPECT_EQ(a.spurious, 0);
+}
+
+TEST(RefereeReplay, NormalMatchAndShortGameEveryPlayModeChange) {
+  struct Game {
+    std::string name, rcg, rcl;
+  };
+  std::vector<Game> games;
+  const std::string full = GLIDERS_FIXTURES + std::string("/rcg/full-v6-match");
+  if (fs::exists(full + ".rcg.gz")) games.push_back({"full-v6-match", full + ".rcg.gz", full + ".rcl.gz"});
+  const std::string tr = find_game("transcripts", "HELIOS_A");
+  if (!tr.empty()) games.push_back({"transcripts", tr, tr.substr(0, tr.size() - 7) + ".rcl.gz"});
+  if (games.empty()) GTEST_SKIP() << "no fixtures";
+  for (const Game& game : games) {
+    auto g = log::read_rcg(game.rcg);
+    ASSERT_TRUE(g.has_value()) << g.error().to_string();
+    const ModeAgreement a = replay_modes(*g, read_contacts(game.rcl, g->team_l()));
+    print_modes(game.name, a);
+    ASSERT_GE(a.changes, 10) << game.name;
+    EXPECT_EQ(a.predicted, a.changes) << game.name;
+    EXPECT_EQ(a.spurious, 0) << game.name;
+  }
 }
 
 TEST(RefereeReplay, PhysicsFixtureOutOfPlayCallsMatchTheLog) {
