@@ -515,7 +515,7 @@ Result<Warnings> apply_conf(std::string_view text, std::string_view where, Serve
       continue;
     }
     auto w = apply_assignment(name, value, where_line, line_offset, sp, pp);
-    if (!w) return fail(w_name, line_offset, where_line + ": " + w.error().what);
+    if (!w) return fail(w_name, line_offset, "line " + std::to_string(line_no) + ": " + w.error().what);
     all.insert(all.end(), w->begin(), w->end());
   }
   if (in_comment) all.push_back(w_name + ": unterminated /* comment at end of file");

@@ -384,7 +384,8 @@ TEST(Params, UnknownNamesWarnBadValuesFail) {
   auto c = apply_conf("server::ball_decay = 0.5\nserver::bogus = 1\nplayer::pt_max = x\n", "t.conf", sp, pp);
   ASSERT_FALSE(c);
   EXPECT_NE(c.error().what.find("pt_max"), std::string::npos);
-  EXPECT_NE(c.error().what.find(":3"), std::string::npos);  // line number
+  EXPECT_NE(c.error().what.find("line 3"), std::string::npos);
+  EXPECT_EQ(c.error().where, "t.conf");
 }
 
 TEST(Params, OptionsForms) {
