@@ -14,5 +14,8 @@ Run add_conformance(CLI::App& app);  // cmd_conformance.cpp
 Run add_params(CLI::App& app);  // cmd_params.cpp
 Run add_view(CLI::App& app);  // cmd_view.cpp
 Run add_convert(CLI::App& app);  // cmd_convert.cpp
+Run add_sensor_conformance(CLI::App& app);  // cmd_sensor_conformance.cpp
+Run add_server(CLI::App& app);  // cmd_server.cpp
+Run add_match(CLI::App& app);  // cmd_match.cpp
 
 }  // namespace gliders::app

@@ -20,6 +20,9 @@ int main(int argc, char** argv) {
       gliders::app::add_conformance,
       gliders::app::add_view,
       gliders::app::add_convert,
+      gliders::app::add_sensor_conformance,
+      gliders::app::add_server,
+      gliders::app::add_match,
   };
   std::vector<std::pair<CLI::App*, gliders::app::Run>> runs;
   for (Adder add : adders) {
