@@ -31,16 +31,18 @@ void read_json(std::string_view data, std::string_view where, ReadOutcome& out);
 
 /// Counting the stoppage index and the mode/score in force, shared by all readers.
 struct FrameTracker {
-  int last_cycle = -1;
+  bool any = false;
+  int last_cycle = 0;
   int stoppage = 0;
   int playmode = 0;
   int score_l = 0, score_r = 0;
   void place(Frame& f) {
-    if (f.cycle == last_cycle) {
+    if (any && f.cycle == last_cycle) {
       ++stoppage;
     } else {
       stoppage = 0;
       last_cycle = f.cycle;
+      any = true;
     }
     f.stoppage = stoppage;
     f.playmode = playmode;

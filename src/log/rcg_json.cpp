@@ -1,6 +1,7 @@
 // Reader of the JSON game log of rcssserver 18/19 (game_log_version -1): a JSON array whose
 // elements are one-key objects, one per line: version, timestamp, server_param, player_param,
 // player_type, playmode, team, show, msg.
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "internal.h"
@@ -12,7 +13,10 @@ using json = nlohmann::ordered_json;
 
 int get_int(const json& o, const char* key, int def = 0) {
   const auto it = o.find(key);
-  return it != o.end() && it->is_number() ? it->get<int>() : def;
+  if (it == o.end() || !it->is_number()) return def;
+  // Through double, clamped: a hostile value must not overflow the conversion.
+  const double d = it->get<double>();
+  return std::isfinite(d) && std::abs(d) < 2e9 ? static_cast<int>(d) : def;
 }
 double get_num(const json& o, const char* key, double def = 0) {
   const auto it = o.find(key);
@@ -29,8 +33,8 @@ char get_char(const json& o, const char* key, char def) {
 
 ParamRecord params(const json& rec, const json& body) {
   ParamRecord r;
-  r.raw = rec.dump();
-  for (auto it = body.begin(); it != body.end(); ++it) r.values.emplace_back(it.key(), it.value().dump());
+  r.raw = rec.dump(-1, ' ', false, json::error_handler_t::replace);
+  for (auto it = body.begin(); it != body.end(); ++it) r.values.emplace_back(it.key(), it.value().dump(-1, ' ', false, json::error_handler_t::replace));
   return r;
 }
 
@@ -113,7 +117,7 @@ std::string record(const json& rec, Game& g, FrameTracker& t, std::string_view w
       p.unum = get_int(pj, "unum");
       if ((p.side != 'l' && p.side != 'r') || p.unum < 1 || p.unum > 11) return "bad player side/unum";
       p.type = get_int(pj, "type");
-      p.state = static_cast<std::uint32_t>(get_int(pj, "state"));
+      p.state = static_cast<std::uint32_t>(get_int(pj, "state"));  // fits: state bits < 2^21
       p.x = get_num(pj, "x");
       p.y = get_num(pj, "y");
       p.vx = get_num(pj, "vx");

@@ -1,5 +1,6 @@
 // Reader of the text game logs v4, v5 and v6 ("ULG4".."ULG6"): one record per line.
 #include <charconv>
+#include <cmath>
 #include <cstring>
 
 #include "gliders/core/sexp.h"
@@ -91,7 +92,8 @@ bool parse_player(const sexp::View& pv, Player& p, std::string& why) {
     why = "player has " + std::to_string(n) + " leading numbers (8 or 10 expected)";
     return false;
   }
-  p.type = static_cast<int>(nums[0]);
+  // The type is an integer in every real log; a hostile huge value must not overflow the cast.
+  p.type = std::isfinite(nums[0]) && std::abs(nums[0]) < 1e9 ? static_cast<int>(nums[0]) : -1;
   p.x = nums[2];
   p.y = nums[3];
   p.vx = nums[4];

@@ -150,6 +150,12 @@ void fill_forward(std::vector<T>& v, const std::vector<bool>& set, T def) {
   }
 }
 
+// JSON text of `j`; invalid UTF-8 (binary logs can hold any bytes in names) becomes U+FFFD.
+std::string dump(const json& j) { return j.dump(-1, ' ', false, json::error_handler_t::replace); }
+
+// A team name as it survives the header JSON.
+std::string utf8_clean(const std::string& s) { return json::parse(dump(json(s))).get<std::string>(); }
+
 std::uint32_t view_code(const Player& p) {
   const long w = std::lround(p.view_width);
   return static_cast<std::uint32_t>(std::max(0L, w)) * 2 + (p.view_quality == 'h' ? 1u : 0u);
@@ -169,16 +175,16 @@ std::int32_t replay_wrap180(std::int64_t deg) {
 
 Replay make_replay(const Game& game, std::string_view source_name) {
   Replay r;
-  r.team_l = game.team_l() == "null" ? "" : game.team_l();
-  r.team_r = game.team_r() == "null" ? "" : game.team_r();
+  r.team_l = game.team_l() == "null" ? "" : utf8_clean(game.team_l());
+  r.team_r = game.team_r() == "null" ? "" : utf8_clean(game.team_r());
   r.frames.reserve(game.frames.size());
   for (const Frame& f : game.frames) {
     ReplayFrame q;
     q.cycle = f.cycle;
     q.stoppage = f.stoppage;
-    q.playmode = f.playmode;
-    q.score_l = f.score_l;
-    q.score_r = f.score_r;
+    q.playmode = f.playmode & 0xff;
+    q.score_l = std::max(0, f.score_l);
+    q.score_r = std::max(0, f.score_r);
     q.ball_x = replay_cm(f.ball.x);
     q.ball_y = replay_cm(f.ball.y);
     for (std::size_t i = 0; i < 22; ++i) {
@@ -207,7 +213,7 @@ Replay make_replay(const Game& game, std::string_view source_name) {
   std::uint32_t shows = 0;
   for (const RecordRef& ref : game.order) {
     if (ref.kind == RecordKind::Show) ++shows;
-    if (ref.kind != RecordKind::Msg || ref.index >= game.msgs.size()) continue;
+    if (ref.kind != RecordKind::Msg || ref.index >= game.msgs.size() || r.frames.empty()) continue;
     const MsgRecord& m = game.msgs[ref.index];
     r.messages.push_back({std::min(shows, last), static_cast<std::uint32_t>(std::max(0, m.board)), m.text});
   }
@@ -237,7 +243,7 @@ Replay make_replay(const Game& game, std::string_view source_name) {
     }
     extra["player_types"] = types;
   }
-  r.header_extra_json = extra.dump();
+  r.header_extra_json = dump(extra);
   return r;
 }
 
@@ -255,7 +261,7 @@ std::string encode_replay(const Replay& r, const EncodeOptions& opt) {
     if (extra.is_object())
       for (auto it = extra.begin(); it != extra.end(); ++it)
         if (!h.contains(it.key())) h[it.key()] = it.value();
-    body.str(h.dump());
+    body.str(dump(h));
   }
   {
     Out o;
@@ -273,8 +279,8 @@ std::string encode_replay(const Replay& r, const EncodeOptions& opt) {
           change_list(
               n, [&](std::size_t i) { return F[i].score_l == F[i - 1].score_l && F[i].score_r == F[i - 1].score_r; },
               [&](Out& o, std::size_t i) {
-                o.uv(static_cast<std::uint32_t>(std::max(0, F[i].score_l)));
-                o.uv(static_cast<std::uint32_t>(std::max(0, F[i].score_r)));
+                o.uv(static_cast<std::uint32_t>(F[i].score_l));
+                o.uv(static_cast<std::uint32_t>(F[i].score_r));
               }));
   if (!r.messages.empty()) {
     Out o;
@@ -408,7 +414,7 @@ Result<Replay> decode_replay(std::string_view bytes) {
   for (auto it = h.begin(); it != h.end(); ++it)
     if (it.key() != "format" && it.key() != "version" && it.key() != "frames" && it.key() != "teams")
       extra[it.key()] = it.value();
-  r.header_extra_json = extra.dump();
+  r.header_extra_json = dump(extra);
   r.frames.resize(n);
   bool have_cycles = false;
   while (!in.done()) {
@@ -426,9 +432,10 @@ Result<Replay> decode_replay(std::string_view bytes) {
     const std::size_t k = player ? obj - 1 : 0;
     switch (tag) {
       case kCycles: {
-        int c = 0;
+        std::int32_t c = 0;
         for (std::size_t i = 0; i < n; ++i) {
-          c += s.sv();
+          // Modular like the encoder's 32-bit deltas (no signed overflow on hostile input).
+          c = static_cast<std::int32_t>(static_cast<std::uint32_t>(c) + static_cast<std::uint32_t>(s.sv()));
           r.frames[i].cycle = c;
         }
         if (s.bad) return bad("truncated");
