@@ -90,7 +90,7 @@ std::vector<std::string> online_coach_init_replies(const World& w, int side) {
       append_int(m, p.clang_min);
       m += ' ';
       append_int(m, p.clang_max);
-      m += ')';
+      m += "))";
       out.push_back(std::move(m));
     }
   }
