@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <map>
 #include <nlohmann/json.hpp>
 
@@ -151,11 +152,18 @@ Result<Report> run(const log::Game& game, const log::Rcl& rcl_in, const Options&
   // Player datagrams per (cycle, stoppage), in arrival (file) order across players.
   std::map<std::pair<int, int>, std::vector<std::pair<int, const std::string*>>> by_time;
   for (const log::RclLine& line : rcl.lines) {
-    if (line.kind != log::RclLine::Kind::Recv || line.coach || line.unum < 1 || line.unum > kTeamSize) continue;
+    if (line.kind != log::RclLine::Kind::Recv) continue;
     Side side = kNeutral;
     if (line.team == rcl.team_l) side = kLeft;
     else if (line.team == rcl.team_r) side = kRight;
     if (side == kNeutral) continue;
+    if (line.coach) {
+      // Online coach: only substitutions matter for the physics; index -1 (left) / -2 (right).
+      if (line.message.find("(change_player_type") != std::string::npos)
+        by_time[{line.cycle, line.stoppage}].emplace_back(side == kLeft ? -1 : -2, &line.message);
+      continue;
+    }
+    if (line.unum < 1 || line.unum > kTeamSize) continue;
     by_time[{line.cycle, line.stoppage}].emplace_back(player_index(side, line.unum), &line.message);
   }
 
@@ -183,9 +191,22 @@ Result<Report> run(const log::Game& game, const log::Rcl& rcl_in, const Options&
     load_frame(w, A);
     std::array<Cmds, kNumPlayers> cmds{};
     std::vector<std::pair<int, Command>> sequence;  // arrival order
+    std::vector<std::pair<std::size_t, std::pair<int, int>>> subs;  // (position in sequence, (player, type))
     bool random_events = false;
     if (auto it = by_time.find({A.cycle, A.stoppage}); it != by_time.end()) {
       for (const auto& [i, text] : it->second) {
+        if (i < 0) {
+          // A coach substitution, applied when the log shows its effect (the coach's checks
+          // are not re-done here).
+          int unum = 0, type = 0;
+          if (std::sscanf(text->c_str(), " (change_player_type %d %d)", &unum, &type) == 2 && unum >= 1 &&
+              unum <= kTeamSize && type >= 0 && type < w.num_types) {
+            const int idx = player_index(i == -1 ? kLeft : kRight, unum);
+            if (B.players[static_cast<std::size_t>(idx)].type == type && A.players[static_cast<std::size_t>(idx)].type != type)
+              subs.push_back({sequence.size(), {idx, type}});
+          }
+          continue;
+        }
         ParsedDatagram d = parse_player_commands(*text);
         Cmds& m = cmds[static_cast<std::size_t>(i)];
         for (Command& c : d.commands) {
@@ -209,7 +230,12 @@ Result<Report> run(const log::Game& game, const log::Rcl& rcl_in, const Options&
         w.rng_referee = Rng::derive(static_cast<std::uint64_t>(k) * 1000 + static_cast<std::uint64_t>(attempt), "conformance-referee");
       }
       Outbox out;
-      for (const auto& [i, c] : sequence) apply_player_command(w, i, c, out);
+      std::size_t next_sub = 0;
+      for (std::size_t n = 0; n <= sequence.size(); ++n) {
+        for (; next_sub < subs.size() && subs[next_sub].first == n; ++next_sub)
+          substitute_player(w, subs[next_sub].second.first, subs[next_sub].second.second);
+        if (n < sequence.size()) apply_player_command(w, sequence[n].first, sequence[n].second, out);
+      }
       step(w, out);
       bool ok = static_cast<int>(w.mode) == B.playmode;
       for (int i = 0; i < kNumPlayers && ok; ++i) {

@@ -10,8 +10,8 @@
 
 namespace {
 
-// Measured 0.99997 (total), 0.99985 (ball), 0.99997 (players) when written.
-constexpr double kMinTotal = 0.9999, kMinBall = 0.9995, kMinPlayers = 0.9999;
+// Measured 0.99999 (total, 2 of 152421 off), 0.99985 (ball), 0.99999 (players) when written.
+constexpr double kMinTotal = 0.99995, kMinBall = 0.9995, kMinPlayers = 0.99995;
 
 const std::string kDir = std::string(GLIDERS_FIXTURES) + "/physics/";
 const std::string kRcg = kDir + "20261214033454-HELIOS_L_0-vs-HELIOS_R_6.rcg.gz";
@@ -48,6 +48,8 @@ TEST(PhysicsConformance, NoiseFreeFullMatch) {
   const auto* turn = find(rep->player_groups, "turn");
   ASSERT_NE(turn, nullptr);
   EXPECT_GE(turn->fraction(), 0.999);
+  EXPECT_GE(rep->stamina.fraction(), 0.9999);
+  EXPECT_EQ(rep->unmatched_random, 0);
 }
 
 }  // namespace
