@@ -426,13 +426,32 @@ void print_modes(const std::string& name, const ModeAgreement& a) {
               name.c_str(), a.predicted, a.changes, a.spurious, a.fouls, detail.c_str());
 }
 
+/// Each log is read once per test program (the tests share them; reading dominates the run time).
+const Result<log::Game>& cached_game(const std::string& path) {
+  static std::map<std::string, Result<log::Game>> cache;
+  auto it = cache.find(path);
+  if (it == cache.end()) it = cache.emplace(path, log::read_rcg(path)).first;
+  return it->second;
+}
+
 TEST(RefereeReplay, PhysicsFixtureEveryPlayModeChange) {
   const std::string path = find_game("physics", "HELIOS_L");
   ASSERT_FALSE(path.empty());
-  auto g = log::read_rcg(path);
+  const auto& g = cached_game(path);
   ASSERT_TRUE(g.has_value()) << g.error().to_string();
   const std::string rcl = path.substr(0, path.size() - 7) + ".rcl.gz";
-  const ModeAgreement a = replay_modes(*g, read_contacts(rcl, g->team_l()));
+  const ContactMap contacts = read_contacts(rcl, g->team_l());
+  // 1. Open loop: the out-of-play calls (kick_in, corner_kick, goal_kick, goal, offside).
+  const ReplayResult r = replay(*g, contacts);
+  const Agreement o = report("physics", r);
+  // The noise-free game: 6 goals, corners, goal kicks, kick-ins and one offside (README).
+  ASSERT_GE(r.logged.size(), 15u);
+  EXPECT_EQ(o.matched, static_cast<int>(r.logged.size()));
+  EXPECT_EQ(o.missed, 0);
+  EXPECT_EQ(o.extra, 0);
+  EXPECT_EQ(r.drop_balls, 0);
+  // 2. Closed loop: every play-mode change.
+  const ModeAgreement a = replay_modes(*g, contacts);
   print_modes("physics", a);
   ASSERT_GE(a.changes, 60);
   EXPECT_EQ(a.predicted, a.changes);
@@ -450,47 +469,20 @@ TEST(RefereeReplay, NormalMatchAndShortGameEveryPlayModeChange) {
   if (!tr.empty()) games.push_back({"transcripts", tr, tr.substr(0, tr.size() - 7) + ".rcl.gz"});
   if (games.empty()) GTEST_SKIP() << "no fixtures";
   for (const Game& game : games) {
-    auto g = log::read_rcg(game.rcg);
+    const auto& g = cached_game(game.rcg);
     ASSERT_TRUE(g.has_value()) << g.error().to_string();
-    const ModeAgreement a = replay_modes(*g, read_contacts(game.rcl, g->team_l()));
+    const ContactMap contacts = read_contacts(game.rcl, g->team_l());
+    const ReplayResult r = replay(*g, contacts);
+    const Agreement o = report(game.name, r);
+    EXPECT_EQ(o.missed, 0) << game.name;
+    EXPECT_EQ(o.extra, 0) << game.name;
+    EXPECT_EQ(r.drop_balls, 0) << game.name;
+    const ModeAgreement a = replay_modes(*g, contacts);
     print_modes(game.name, a);
     ASSERT_GE(a.changes, 10) << game.name;
     EXPECT_EQ(a.predicted, a.changes) << game.name;
     EXPECT_EQ(a.spurious, 0) << game.name;
   }
-}
-
-TEST(RefereeReplay, PhysicsFixtureOutOfPlayCallsMatchTheLog) {
-  const std::string path = find_game("physics", "HELIOS_L");
-  ASSERT_FALSE(path.empty()) << "fixture missing under " << GLIDERS_FIXTURES;
-  auto g = log::read_rcg(path);
-  ASSERT_TRUE(g.has_value()) << g.error().to_string();
-  const std::string rcl = path.substr(0, path.size() - 7) + ".rcl.gz";
-  const ReplayResult r = replay(*g, read_contacts(rcl, g->team_l()));
-  const Agreement a = report("physics", r);
-  // The noise-free game: 6 goals, corners, goal kicks, kick-ins and one offside (README).
-  ASSERT_GE(r.logged.size(), 15u);
-  EXPECT_EQ(a.missed, 0);
-  EXPECT_EQ(a.extra, 0);
-  EXPECT_LE(a.ambiguous * 5, static_cast<int>(r.logged.size()));
-  EXPECT_EQ(r.drop_balls, 0);
-}
-
-TEST(RefereeReplay, NormalMatchOutOfPlayCallsMatchTheLog) {
-  const std::string path = GLIDERS_FIXTURES + std::string("/rcg/full-v6-match.rcg.gz");
-  if (!fs::exists(path)) GTEST_SKIP() << "no " << path;
-  auto g = log::read_rcg(path);
-  ASSERT_TRUE(g.has_value()) << g.error().to_string();
-  const std::string rcl = GLIDERS_FIXTURES + std::string("/rcg/full-v6-match.rcl.gz");
-  const ReplayResult r = replay(*g, read_contacts(rcl, g->team_l()));
-  const Agreement a = report("full-v6-match", r);
-  ASSERT_GE(r.logged.size(), 10u);
-  // With movement noise the reconstruction of the ball position is still exact for free
-  // balls (the noise is in the velocity the show carries).
-  EXPECT_EQ(a.missed, 0);
-  EXPECT_EQ(a.extra, 0);
-  EXPECT_LE(a.ambiguous * 5, static_cast<int>(r.logged.size()));
-  EXPECT_EQ(r.drop_balls, 0);
 }
 
 }  // namespace
