@@ -1,0 +1,9 @@
+# gliders_agent: percept parsing, world model, the player/coach runtime, skills and decision.
+file(GLOB agent_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+if(NOT agent_sources)
+  return()
+endif()
+find_package(Threads REQUIRED)
+add_library(gliders_agent STATIC ${agent_sources})
+target_include_directories(gliders_agent PUBLIC ${CMAKE_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(gliders_agent PUBLIC gliders_core PRIVATE gliders_warnings fmt::fmt Threads::Threads)
