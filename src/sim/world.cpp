@@ -169,6 +169,13 @@ void substitute_player(World& w, int index, int type) {
   p.red_card = false;
 }
 
+void change_to_goalie(World& w, int index) {
+  Player& p = w.player(index);
+  p.goalie = true;
+  p.enabled = true;
+  p.state = state::kStand | state::kGoalie;  // as the server's setEnable: other bits dropped
+}
+
 std::vector<int> assign_player_types(World& w, Side side) {
   std::vector<int> changed;
   if (w.pp.allow_mult_default_type) return changed;

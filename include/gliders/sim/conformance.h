@@ -10,7 +10,9 @@
 //  * random outcomes that noise-free options do not remove (tackle success, catches in the
 //    stretched area, foul detection) are matched to the log by re-drawing our random streams
 //    (up to `retries` times; only in steps with a tackle or catch) until the logged TACKLE_FAULT / CATCH_FAULT bits and play mode agree;
-//  * datagrams are applied in the rcl's line order (the order the server received them).
+//  * datagrams are applied in the rcl's line order (the order the server received them);
+//    online-coach substitutions `(change_player_type U T)` are applied at their place in that
+//    order when the next record shows the new type (the coach's checks are not re-done).
 // Logged numbers have 4 decimals; the tolerances absorb that rounding.
 // Library gliders_conformance (src/sim/conformance/), used by `gliders conformance`.
 #include <string>

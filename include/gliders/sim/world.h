@@ -267,6 +267,9 @@ void recover_all(World& w, int index);
 /// Changes the type of a player (substitution data path, §6.3): type, full recovery, state
 /// reduced to STAND|GOALIE|DISCARD, cards cleared. No checks (the coach code checks).
 void substitute_player(World& w, int index, int type);
+/// `(change_player_type UNUM goalie)` data path: the player becomes the goalie (state
+/// STAND|GOALIE exactly). No checks (the coach code checks).
+void change_to_goalie(World& w, int index);
 /// Automatic type assignment at the first kick-off (§6.3, team.cpp:assignPlayerTypes).
 /// Returns the indices of players whose type changed (for change_player_type broadcasts).
 std::vector<int> assign_player_types(World& w, Side side);
