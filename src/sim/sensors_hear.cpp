@@ -62,10 +62,14 @@ void set_ear(World& w, int index, bool on, int team, bool complete, bool partial
 }
 
 Deliveries player_say(World& w, int speaker, std::string_view msg) {
+  if (static_cast<int>(msg.size()) > w.sp.say_msg_size) return {};
+  w.player(speaker).counters.say += 1;
+  return queue_say(w, speaker, msg);
+}
+
+Deliveries queue_say(World& w, int speaker, std::string_view msg) {
   Deliveries out;
-  if (static_cast<int>(msg.size()) > w.sp.say_msg_size) return out;
-  Player& sp = w.player(speaker);
-  sp.counters.say += 1;
+  const Player& sp = w.player(speaker);
   for (int i = 0; i < kNumPlayers; ++i) {
     const Player& l = w.player(i);
     if (!l.connected || !l.enabled) continue;
@@ -115,10 +119,12 @@ Deliveries offline_coach_say(World& w, std::string_view msg) {
   return out;
 }
 
-Deliveries referee_say(const World& w, std::string_view msg) {
+Deliveries referee_say(const World& w, std::string_view msg) { return referee_say(w, msg, w.time); }
+
+Deliveries referee_say(const World& w, std::string_view msg, int time) {
   Deliveries out;
   std::string s = "(hear ";
-  append_int(s, w.time);
+  append_int(s, time);
   s += " referee ";
   s += msg;
   s += ')';

@@ -22,6 +22,23 @@ std::vector<int> shuffled_players(World& w) {
 
 }  // namespace
 
+Deliveries route_outbox(World& w, Outbox& out) {
+  Deliveries d;
+  auto append = [&d](Deliveries more) {
+    for (Delivery& x : more) d.push_back(std::move(x));
+  };
+  for (const RefereeMessage& r : out.referee) append(referee_say(w, r.text, r.time));
+  for (const SayMessage& m : out.says) append(queue_say(w, m.speaker, m.text));
+  for (int changed : out.substitutions) append(change_player_type_notifications(w, changed));
+  for (int i : out.sense_body_requests)
+    if (w.player(i).connected) d.push_back({Delivery::To::Player, i, sense_body_message(w, i)});
+  out.referee.clear();
+  out.says.clear();
+  out.substitutions.clear();
+  out.sense_body_requests.clear();
+  return d;
+}
+
 bool visual_tick(World& w, int index, Deliveries& out) {
   PlayerSensorState& st = w.player_sensors[static_cast<std::size_t>(index)];
   st.visual_count += 1;

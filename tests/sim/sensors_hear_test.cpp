@@ -157,3 +157,32 @@ TEST(SensorsHear, SensePhaseOrderAndCollisionReset) {
 
 }  // namespace
 }  // namespace gliders::sim
+
+namespace gliders::sim {
+namespace {
+
+TEST(SensorsHear, RouteOutboxFromTheCommandCode) {
+  World w = test::basic_world();
+  w.time = 4;
+  test::put(w, 0, {0, 0});
+  test::put(w, 1, {3, 0});
+  w.coach_sensors[1].connected = true;
+  Outbox out;
+  apply_player_datagram(w, 1, "(say hi)", out);
+  out.referee.push_back({4, 0, "play_on"});
+  out.sense_body_requests.push_back(0);
+  const Deliveries d = route_outbox(w, out);
+  EXPECT_TRUE(out.says.empty());
+  EXPECT_TRUE(out.referee.empty());
+  ASSERT_EQ(d.size(), 5u);
+  EXPECT_EQ(d[0].text, "(hear 4 referee play_on)");  // players 0, 1, the coach
+  EXPECT_EQ(d[2].to, Delivery::To::OnlineCoach);
+  EXPECT_EQ(d[3].text, "(hear 4 (p \"HELIOS_A\" 2) \"hi\")");
+  EXPECT_EQ(d[4].text.rfind("(sense_body 4 ", 0), 0u);
+  EXPECT_EQ(w.player(1).counters.say, 1);  // counted once, by the command code
+  w.time = 5;
+  EXPECT_EQ(deliver_hears(w, 0), std::vector<std::string>{"(hear 5 0 our 2 \"hi\")"});
+}
+
+}  // namespace
+}  // namespace gliders::sim

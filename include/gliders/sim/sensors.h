@@ -12,6 +12,7 @@
 #include <string_view>
 #include <vector>
 
+#include "gliders/sim/simulator.h"
 #include "gliders/sim/world.h"
 
 namespace gliders::sim {
@@ -77,12 +78,18 @@ std::string change_player_type_text(const World& w, int changed, Side rx_side);
 /// returns the online coaches' immediate `(hear T (p "TEAM" U) "MSG")`. Messages longer than
 /// say_msg_size are dropped (nothing happens; the caller does not count them).
 Deliveries player_say(World& w, int speaker, std::string_view msg);
+/// The same without the length check and the say counter (the command code did both and put
+/// the say in its Outbox): queues the message for the listeners and returns the online
+/// coaches' immediate hears.
+Deliveries queue_say(World& w, int speaker, std::string_view msg);
 /// Offline coach `(say MSG)`: buffered `(hear T coach "MSG")` for every player, immediate
 /// `(hear T referee MSG)` for the online coaches.
 Deliveries offline_coach_say(World& w, std::string_view msg);
 /// A referee announcement, immediately to every connected player and online coach:
 /// `(hear T referee MSG)`.
 Deliveries referee_say(const World& w, std::string_view msg);
+/// The same stamped with `time` (the time of the announcement).
+Deliveries referee_say(const World& w, std::string_view msg, int time);
 /// An online coach's released freeform/CLang message (§9.2) to its own team's players:
 /// `(hear T online_coach_left MSG)`; MSG is the CLang text, e.g. `(freeform "text")`. Players
 /// whose `(clang (ver ...))` range excludes `clang_version` get `(unsupported_clang)`.
@@ -109,6 +116,15 @@ void reset_player_sensors(World& w, int index);
 int visual_interval(const Player& p);
 /// The full view angle in degrees (synch: 60/120/180, otherwise 45/90/180).
 double view_angle_deg(const World& w, const Player& p);
+
+/// Turns what the core left in `out` (simulator.h) into messages, in this order: referee
+/// announcements (`(hear T referee MSG)` to every connected player and online coach), says
+/// (queued for their listeners, online coaches' immediate hears), substitutions
+/// (change_player_type notifications), `(sense_body)` requests (an immediate sense_body).
+/// Those four lists are cleared; the rest of `out` (direct replies, byes, compression) is left
+/// for the adapter. Call it after every receive phase and after every step, before the sense
+/// phase, so that a cycle's referee hears precede its sense_body as on the real server.
+Deliveries route_outbox(World& w, Outbox& out);
 
 /// One call of a player's visual sender: counter +1; when it reaches the interval it is reset
 /// and the see message is produced. Returns true if a message was appended to `out`.
