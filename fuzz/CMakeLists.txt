@@ -16,15 +16,33 @@ endif()
 set(gliders_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=all
   -fno-omit-frame-pointer)
 
+# Every library target named gliders_* defined under src/ (found by walking the directory tree,
+# so new modules and sub-libraries are picked up without editing this file).
+function(gliders_fuzz_collect_libraries dir out)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  set(found ${${out}})
+  foreach(t ${targets})
+    get_target_property(type ${t} TYPE)
+    get_target_property(tdir ${t} SOURCE_DIR)
+    string(FIND "${tdir}/" "${CMAKE_SOURCE_DIR}/src/" under_src)
+    if(t MATCHES "^gliders_" AND type MATCHES "^(STATIC|SHARED|OBJECT)_LIBRARY$" AND under_src EQUAL 0)
+      list(APPEND found ${t})
+    endif()
+  endforeach()
+  foreach(d ${subdirs})
+    gliders_fuzz_collect_libraries(${d} found)
+  endforeach()
+  set(${out} ${found} PARENT_SCOPE)
+endfunction()
+set(gliders_fuzz_libs)
+gliders_fuzz_collect_libraries(${CMAKE_SOURCE_DIR} gliders_fuzz_libs)
+
 # Instrument the libraries too (coverage feedback and ASan/UBSan checks inside the code under
 # test), and give everything that links them the sanitizer runtimes.
-set(gliders_fuzz_libs)
-foreach(lib gliders_core gliders_sim gliders_log gliders_view gliders_server gliders_agent gliders_tournament)
-  if(TARGET ${lib})
-    list(APPEND gliders_fuzz_libs ${lib})
-    target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${gliders_fuzz_sanitizers})
-    target_link_options(${lib} INTERFACE -fsanitize=address,undefined)
-  endif()
+foreach(lib ${gliders_fuzz_libs})
+  target_compile_options(${lib} PRIVATE -fsanitize=fuzzer-no-link ${gliders_fuzz_sanitizers})
+  target_link_options(${lib} INTERFACE -fsanitize=address,undefined)
 endforeach()
 
 file(GLOB gliders_fuzz_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_fuzz.cpp)

@@ -59,7 +59,7 @@ class View {
   std::string_view text() const;   ///< atom text or string contents; empty for lists
   std::uint32_t offset() const;
   std::size_t size() const;        ///< children of a list, 0 otherwise
-  View operator[](std::size_t i) const;  ///< i-th child, or an invalid View
+  View operator[](std::size_t i) const;  ///< i-th child or an invalid View; walks siblings, O(i)
   View first() const;
   View next() const;
   /// The text of the first child when it is an atom ("see" in "(see 12 ...)"), else empty.
