@@ -283,6 +283,27 @@ TEST(RefereeFreeKick, UntakenKickInBecomesDropBallAfterDropBallTime) {
   EXPECT_EQ(texts(out), (std::vector<std::string>{"drop_ball", "play_on"}));
 }
 
+TEST(RefereeFreeKick, UntakenKickOffBecomesDropBallThroughStep) {
+  World w = make_world();
+  Outbox out;
+  referee::kick_off(w, out);
+  ASSERT_EQ(w.mode, PlayMode::KickOff_l);
+  out.clear();
+  int steps = 0;
+  while (w.mode == PlayMode::KickOff_l && steps < 200) {
+    step(w, out);
+    ++steps;
+  }
+  EXPECT_EQ(steps, w.sp.drop_ball_time);
+  EXPECT_EQ(w.mode, PlayMode::PlayOn);
+  EXPECT_EQ(texts(out), (std::vector<std::string>{"drop_ball", "play_on"}));
+  EXPECT_EQ(w.time, w.sp.drop_ball_time);
+  // The ball then lies still: after drop_ball_time more steps the stuck-ball rule drops it again.
+  out.clear();
+  for (int k = 0; k < w.sp.drop_ball_time; ++k) step(w, out);
+  EXPECT_EQ(texts(out), (std::vector<std::string>{"drop_ball", "play_on"}));
+}
+
 TEST(RefereeFreeKick, GoalKickBecomesPlayOnWhenTheBallLeavesThePenaltyArea) {
   World w = make_world();
   Outbox out;
