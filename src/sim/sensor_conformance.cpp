@@ -548,7 +548,7 @@ bool object_ok(const Bounds& b, const SeeObj& o, const Candidate& c, std::string
     case Kind::Player: {
       const Player& p = b.w.player(c.slot);
       const bool pointing = p.pointing(b.w.sp.point_to_duration);
-      const std::string want_flag = p.tackle_cycles > 0 ? "t" : (p.kick_cycles > 0 ? "k" : "");
+      const std::string want_flag = p.tackle_cycles > 0 ? "t" : (kicked(p) ? "k" : "");
       if (o.name == "(p)") {
         if (!(D > t.team_far_length)) return fail("team unknown within range");
         return o.nums.size() == 2 ? true : fail("fields");

@@ -253,7 +253,7 @@ std::string fullstate_message(const World& w, int index) {
     if (v >= 13) {
       if (p.tackle_cycles > 0) {
         s += " t";
-      } else if (p.kick_cycles > 0) {
+      } else if (kicked(p)) {
         s += " k";
       } else if (p.foul_cycles > 0) {
         s += " f";

@@ -47,7 +47,7 @@ std::string see_global_message(const World& w, int coach_side, bool look) {
     }
     if (p.tackle_cycles > 0) {
       s += " t";
-    } else if (!look && p.kick_cycles > 0) {
+    } else if (!look && kicked(p)) {
       s += " k";
     } else if (!look && !pointing && p.foul_cycles > 0) {
       s += " f";

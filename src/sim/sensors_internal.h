@@ -27,6 +27,11 @@ inline int rad2ideg(double a) { return static_cast<int>(a * kRad2Deg); }        
 inline int rad2ideg_round(double a) { return static_cast<int>(std::rint(a * kRad2Deg)); }  // half-even
 inline double th(Vec2 v) { return (v.x == 0.0 && v.y == 0.0) ? 0.0 : std::atan2(v.y, v.x); }
 
+/// The "k" flag of see / see_global / fullstate: the player issued a kick command (successful
+/// or not) that the last step has taken into account. The KICK state bit is exactly that: set
+/// at the kick, shown by the next step, removed by the step after (rcg STATE, Appendix C).
+inline bool kicked(const Player& p) { return (p.state & state::kKick) != 0; }
+
 /// Body / head direction of a player in radians.
 inline double body_rad(const Player& p) { return p.body * kDeg2Rad; }
 inline double neck_rad(const Player& p) { return p.neck * kDeg2Rad; }

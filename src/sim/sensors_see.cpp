@@ -231,7 +231,7 @@ void player_tail(const Observer& o, Rng& rng, std::string& s, const Player& p) {
   if (o.version >= 13) {
     if (p.tackle_cycles > 0) {
       s += " t";
-    } else if (p.kick_cycles > 0) {
+    } else if (kicked(p)) {
       s += " k";
     }
   }

@@ -141,7 +141,7 @@ TEST(SensorsBody, FullstateLayout) {
   w.ball.vel = {0.1, 0};
   Player& a = put(w, 0, {-50, 0}, 0.0, 10.0);
   a.goalie = true;
-  a.kick_cycles = 1;
+  a.state |= state::kKick;
   Player& b = put(w, 13, {3, 4}, 180.0, -90.0);
   b.type = 5;
   b.yellow_cards = 1;

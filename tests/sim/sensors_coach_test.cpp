@@ -39,7 +39,7 @@ World world_from_see_global(const std::string& msg) {
     for (std::size_t k = 1; k < tail.size(); ++k) {
       if (tail[k - 1] != ' ' || (k + 1 < tail.size() && tail[k + 1] != ' ')) continue;
       if (tail[k] == 't') p.tackle_cycles = 1;
-      if (tail[k] == 'k') p.kick_cycles = 1;
+      if (tail[k] == 'k') p.state |= state::kKick;
       if (tail[k] == 'f') p.foul_cycles = 1;
       if (tail[k] == 'y') p.yellow_cards = 1;
       if (tail[k] == 'r') p.red_card = true;
@@ -70,7 +70,7 @@ TEST(SensorsCoach, RoundingFlagsNamesAndLook) {
   w.sp.fixed_teamname_l = "FIXL";
   Player& a = put(w, 0, {-50.25, 1.5}, 46.5, -89.5);  // rint half-even: 46, -90
   a.goalie = true;
-  a.kick_cycles = 1;
+  a.state |= state::kKick;
   a.yellow_cards = 1;
   Player& b = put(w, 12, {3, 4}, 180.0, 0.0);
   b.arm_timer = 0;

@@ -86,12 +86,12 @@ TEST(SensorsSee, FlagsNamesAndFarPlayers) {
   w.sp.fixed_teamname_r = "FIXED";
   put(w, 0, {-10, 0});
   Player& kicker = put(w, 1, {-5, 5}, 90.0);
-  kicker.kick_cycles = 1;
+  kicker.state |= state::kKick;
   Player& keeper = put(w, 11, {40, 0}, 180.0);
   keeper.goalie = true;
   Player& tackler = put(w, 12, {-6, -3}, 0.0, 0.0);
   tackler.tackle_cycles = 5;
-  tackler.kick_cycles = 1;  // tackling wins
+  tackler.state |= state::kKick;  // tackling wins
   const std::string s = see_message(w, 0);
   EXPECT_NE(s.find(" ((p \"HELIOS_A\" 2) 7.4 45 0 0 90 90 k)"), std::string::npos) << s;
   EXPECT_NE(s.find(" ((p \"FIXED\") 49.4 0)"), std::string::npos) << s;  // beyond 40 m: no unum
