@@ -1,0 +1,256 @@
+// The base decision policy (see decision.h), and the Scene/CommandSet adapters.
+#include "gliders/agent/decision.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "gliders/agent/goalie.h"
+#include "gliders/agent/intercept.h"
+#include "gliders/agent/kick.h"
+#include "gliders/agent/neck.h"
+#include "gliders/agent/setplay.h"
+#include "gliders/core/angle.h"
+
+namespace gliders::agent {
+
+Scene scene_from_world(const WorldModel& w) {
+  Scene s;
+  s.sp = w.sp();
+  const auto& types = w.player_types();
+  s.default_type = types.empty() ? PlayerType::default_type(s.sp) : types.front();
+  s.self_type = s.default_type;
+  for (const auto& t : types)
+    if (t.id == w.self().type_id) s.self_type = t;
+  s.self = w.self();
+  s.ball = w.ball();
+  s.teammates = w.teammates();
+  s.opponents = w.opponents();
+  s.mode = w.game_mode();
+  s.cycle = w.cycle();
+  s.our_score = w.our_score();
+  s.their_score = w.their_score();
+  s.offside_line_x = w.offside_line_x();
+  return s;
+}
+
+void apply(const Act& a, CommandSet& out) {
+  switch (a.body) {
+    case BodyCommand::Dash: out.dash(a.a1, a.a2); break;
+    case BodyCommand::Turn: out.turn(a.a1); break;
+    case BodyCommand::Kick: out.kick(a.a1, a.a2); break;
+    case BodyCommand::Tackle: out.tackle(a.a1, false); break;
+    case BodyCommand::Catch: out.catch_ball(a.a1); break;
+    case BodyCommand::Move: out.move({a.a1, a.a2}); break;
+    case BodyCommand::None: break;
+  }
+  if (a.neck) out.turn_neck(*a.neck);
+  if (a.view) out.change_view(*a.view);
+}
+
+std::optional<Act> execute_plan(const Scene& s, const KickPlan& plan) {
+  auto r = smart_kick(s, plan.target, plan.first_speed);
+  if (!r) return std::nullopt;
+  Act a = r->first;
+  a.label = plan.kind.empty() ? "kick" : plan.kind;
+  return a;
+}
+
+std::unique_ptr<Brain> make_base_brain(BaseConfig cfg) { return std::make_unique<BaseBrain>(std::move(cfg)); }
+
+void BaseBrain::think(const WorldModel& world, CommandSet& out) {
+  const Scene s = scene_from_world(world);
+  apply(decide(s), out);
+}
+
+namespace {
+
+bool is_before_kick_off(const GameMode& m) {
+  return m.type == PlayModeType::BeforeKickOff || m.type == PlayModeType::AfterGoal;
+}
+
+bool anyone_else_touches(const Scene& s) {
+  for (const auto* list : {&s.teammates, &s.opponents})
+    for (const auto& p : *list)
+      if (p.pos_count <= 1 && p.pos.dist(s.ball.pos) <= s.default_type.kickable_area(s.sp)) return true;
+  return false;
+}
+
+}  // namespace
+
+void BaseBrain::remember(const Scene& s) {
+  if (s.mode.raw != mem_.mode_raw) {
+    const bool to_play_on = s.mode.is_play_on();
+    mem_.mode_raw = s.mode.raw;
+    mem_.mode_cycles = 0;
+    if (!to_play_on) {
+      mem_.setplay_kicked = false;
+      mem_.dashed_since_kick = false;
+      mem_.last_toucher = Team::Neutral;
+      mem_.goalie_moves = 0;
+    }
+  } else {
+    ++mem_.mode_cycles;
+  }
+  if (mem_.setplay_kicked) {
+    ++mem_.lock_cycles;
+    if (mem_.last_body == BodyCommand::Dash) mem_.dashed_since_kick = true;
+    if (anyone_else_touches(s) || mem_.lock_cycles > 300) {
+      mem_.setplay_kicked = false;
+      mem_.dashed_since_kick = false;
+    }
+  }
+  // last touch for the back-pass rule (a rough estimate: who was at the ball)
+  for (const auto& m : s.teammates)
+    if (m.pos_count <= 1 && m.pos.dist(s.ball.pos) <= s.default_type.kickable_area(s.sp)) mem_.last_toucher = Team::Ours;
+  for (const auto& o : s.opponents)
+    if (o.pos_count <= 1 && o.pos.dist(s.ball.pos) <= s.default_type.kickable_area(s.sp)) mem_.last_toucher = Team::Theirs;
+  if (mem_.last_body == BodyCommand::Kick) mem_.last_toucher = Team::Ours;
+}
+
+Act BaseBrain::decide(const Scene& s) {
+  remember(s);
+  Act a;
+  const Team kicker = set_play_kicker(s.mode);
+  if (is_before_kick_off(s.mode)) {
+    const Vec2 p = kick_off_position(s, cfg_.formations, s.self.unum);
+    if (s.self.pos.dist(p) > 1.0 && s.self.move_count < 1000) a = Act::move(p).named("kick_off_move");
+    else if (auto t = turn_to_point(s, s.ball.pos, 10.0)) a = t->named("kick_off_face");
+  } else if (s.self.goalie) {
+    a = goalie(s);
+  } else if (s.mode.is_play_on() || kicker == Team::Neutral) {
+    a = play_on(s);
+  } else if (kicker == Team::Ours) {
+    if (set_play_taker(s) == s.self.unum) {
+      a = set_play_taker_action(s, mem_.mode_cycles);
+    } else if (s.mode.type == PlayModeType::KickOff) {
+      if (auto t = turn_to_point(s, s.ball.pos, 10.0)) a = t->named("kick_off_wait");
+    } else {
+      GoToOptions opt;
+      opt.dist_thr = 1.0;
+      if (auto g = go_to_point(s, set_play_position(s, cfg_.formations, s.self.unum), opt)) a = g->named("setplay_position");
+      else if (auto t = turn_to_point(s, s.ball.pos, 10.0)) a = t->named("setplay_face");
+    }
+  } else {
+    GoToOptions opt;
+    opt.dist_thr = 1.0;
+    if (s.mode.type == PlayModeType::KickOff) {
+      if (auto t = turn_to_point(s, s.ball.pos, 10.0)) a = t->named("kick_off_wait");
+    } else if (auto g = go_to_point(s, set_play_position(s, cfg_.formations, s.self.unum), opt)) {
+      a = g->named("setplay_defend");
+    } else if (auto t = turn_to_point(s, s.ball.pos, 10.0)) {
+      a = t->named("setplay_face");
+    }
+  }
+  after_decision(s, a);
+  return a;
+}
+
+void BaseBrain::after_decision(const Scene& s, Act& a) {
+  // a second touch after the set-play kick and a dash would be a free-kick fault
+  if (a.body == BodyCommand::Kick && mem_.setplay_kicked && mem_.dashed_since_kick) {
+    a = Act{}.named("no_double_touch");
+    if (auto t = turn_to_point(s, s.ball.pos, 10.0)) a = t->named("no_double_touch");
+  }
+  if (a.body == BodyCommand::Kick && !s.mode.is_play_on() && set_play_kicker(s.mode) == Team::Ours) {
+    mem_.setplay_kicked = true;
+    mem_.dashed_since_kick = false;
+    mem_.lock_cycles = 0;
+  }
+  if (a.body != BodyCommand::Move) {
+    if (!a.neck) a.neck = neck_action(s, a);
+    if (cfg_.view_control && !a.view) a.view = view_action(s);
+  }
+  if (a.body == BodyCommand::Move) ++mem_.goalie_moves;
+  mem_.last_body = a.body;
+}
+
+Act BaseBrain::play_on(const Scene& s) {
+  if (s.kickable() && !(mem_.setplay_kicked && mem_.dashed_since_kick)) return with_ball(s);
+  return without_ball(s);
+}
+
+Act BaseBrain::with_ball(const Scene& s) {
+  if (auto sh = best_shoot(s))
+    if (auto k = execute_plan(s, *sh)) return *k;
+  std::optional<KickPlan> pass = best_pass(s);
+  std::optional<KickPlan> drib = best_dribble(s);
+  // pass when it gains more than dribbling, or when dribbling is not safe
+  if (pass && (!drib || pass->score >= drib->score - 2.0 || pass->target.x > s.ball.pos.x + 8.0))
+    if (auto k = execute_plan(s, *pass)) return *k;
+  if (drib)
+    if (auto k = execute_plan(s, *drib)) return *k;
+  if (pass)
+    if (auto k = execute_plan(s, *pass)) return *k;
+  // under pressure or nothing else: clear
+  double nearest = 100.0;
+  for (const auto& o : s.opponents)
+    if (o.pos_count < 10) nearest = std::min(nearest, o.pos.dist(s.ball.pos));
+  if (nearest > 6.0 && s.ball.pos.x > -20.0)
+    if (auto h = hold_ball(s)) return h->named("hold");
+  if (auto k = execute_plan(s, clear_plan(s))) return *k;
+  return Act::kick(s.sp.maxpower, 0.0).named("kick_forward");
+}
+
+Act BaseBrain::without_ball(const Scene& s) {
+  const bool locked = mem_.setplay_kicked && mem_.dashed_since_kick;
+  // tackle a ball that an opponent controls
+  bool opp_has_ball = false;
+  for (const auto& o : s.opponents)
+    if (o.pos_count <= 1 && o.pos.dist(s.ball.pos) <= s.default_type.kickable_area(s.sp)) opp_has_ball = true;
+  if (!locked && opp_has_ball && tackle_probability(s) >= 0.8)
+    return tackle_towards(s, {kPitchHalfLength, 0.0});
+
+  const InterceptTable table = intercept_table(s);
+  if (!locked && s.ball.known() && table.self.steps <= table.teammate.steps && table.self.steps < kUnknownCount)
+    if (auto a = body_intercept(s, table)) return *a;
+  return position_by_formation(s);
+}
+
+Act BaseBrain::position_by_formation(const Scene& s) {
+  const InterceptTable table = intercept_table(s, 30);
+  const bool ours = table.our_ball();
+  const Formation& f = ours ? cfg_.formations.offense : cfg_.formations.defense;
+  Vec2 p = f.position(s.self.unum, s.ball.pos);
+  if (s.offside_line_x > 0.0) p.x = std::min(p.x, s.offside_line_x - 0.5);
+  GoToOptions opt;
+  const double dist = p.dist(s.self.pos);
+  opt.dist_thr = std::max(1.0, s.ball.pos.dist(p) * 0.08);
+  opt.max_power = dist > 8.0 || !ours ? 100.0 : 60.0;
+  if (auto g = go_to_point(s, p, opt)) return g->named("formation");
+  if (auto t = turn_to_point(s, s.ball.pos, 15.0)) return t->named("formation_face");
+  return Act{}.named("formation_wait");
+}
+
+Act BaseBrain::goalie(const Scene& s) {
+  const Team kicker = set_play_kicker(s.mode);
+  if (!s.mode.is_play_on() && kicker == Team::Ours) {
+    const bool holding = s.kickable() && s.ball.pos.x < -kPenaltyAreaX &&
+                         (s.mode.type == PlayModeType::FreeKick || s.mode.type == PlayModeType::GoalieCatchBall);
+    if (holding) {
+      GoalieFreeKickState st{mem_.mode_cycles, mem_.goalie_moves};
+      return goalie_free_kick(s, st);
+    }
+    if (set_play_taker(s) == s.self.unum) return set_play_taker_action(s, mem_.mode_cycles);
+  }
+  if (s.mode.is_play_on() || kicker == Team::Neutral) {
+    if (auto c = goalie_catch(s, mem_.last_toucher == Team::Ours)) return *c;
+    if (s.kickable() && !(mem_.setplay_kicked && mem_.dashed_since_kick)) {
+      if (auto p = best_pass(s))
+        if (p->target.x > s.ball.pos.x + 5.0)
+          if (auto k = execute_plan(s, *p)) return k->named("goalie_pass");
+      if (auto k = execute_plan(s, clear_plan(s))) return k->named("goalie_clear");
+    }
+    const InterceptTable table = intercept_table(s);
+    const bool in_area = table.self.point.x < -kPenaltyAreaX + 1.0 && std::fabs(table.self.point.y) < kPenaltyAreaHalfWidth;
+    if (in_area && table.self.steps <= table.teammate.steps && table.self.steps < table.opponent.steps + 3 &&
+        !(mem_.setplay_kicked && mem_.dashed_since_kick))
+      if (auto a = body_intercept(s, table)) return a->named("goalie_intercept");
+  }
+  GoToOptions opt;
+  opt.dist_thr = 0.7;
+  if (auto g = go_to_point(s, goalie_position(s), opt)) return g->named("goalie_position");
+  if (auto t = turn_to_point(s, s.ball.pos, 15.0)) return t->named("goalie_face");
+  return Act{}.named("goalie_wait");
+}
+
+}  // namespace gliders::agent
