@@ -13,7 +13,9 @@
 //  * datagrams are applied in the rcl's line order (the order the server received them);
 //    online-coach substitutions `(change_player_type U T)` are applied at their place in that
 //    order when the next record shows the new type (the coach's checks are not re-done).
-// Logged numbers have 4 decimals; the tolerances absorb that rounding.
+// Logged numbers have 4 decimals; the tolerances absorb that rounding, and objects that the
+// log shows in contact but overlapping by less than the rounding (1.5e-4 m) are moved apart
+// before the step (the server had them exactly touching).
 // Library gliders_conformance (src/sim/conformance/), used by `gliders conformance`.
 #include <string>
 #include <vector>

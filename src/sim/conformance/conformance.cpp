@@ -98,6 +98,29 @@ void load_frame(World& w, const log::Frame& f) {
   }
 }
 
+// Objects that the server left exactly in contact (after a collision) can overlap by the
+// rounding of the logged positions (each coordinate +-5e-5); move such pairs apart again so
+// that a collision resolution in the receive phase (catch, move) does not see a contact the
+// server did not have.
+void separate_rounded_contacts(World& w) {
+  constexpr double kRounding = 1.5e-4;
+  auto fix = [&](Vec2& a, Vec2& b, double s) {
+    const Vec2 d = b - a;
+    const double r = d.r();
+    if (r >= s || r < s - kRounding || r <= 0.0) return;
+    const Vec2 push = d.with_length((s - r) / 2.0 + 1e-9);
+    a -= push;
+    b += push;
+  };
+  for (int i = 0; i < kNumPlayers; ++i) {
+    if (!w.player(i).enabled || i == w.ball_catcher) continue;
+    fix(w.ball.pos, w.player(i).pos, w.sp.ball_size + w.ptype(i).player_size);
+    for (int j = i + 1; j < kNumPlayers; ++j)
+      if (w.player(j).enabled)
+        fix(w.player(i).pos, w.player(j).pos, w.ptype(i).player_size + w.ptype(j).player_size);
+  }
+}
+
 struct Cmds {
   std::vector<Command> list;
   bool dash = false, turn = false, kick = false, tackle = false, catch_ = false, move = false;
@@ -189,6 +212,7 @@ Result<Report> run(const log::Game& game, const log::Rcl& rcl_in, const Options&
     }
     ++rep.steps;
     load_frame(w, A);
+    separate_rounded_contacts(w);
     std::array<Cmds, kNumPlayers> cmds{};
     std::vector<std::pair<int, Command>> sequence;  // arrival order
     std::vector<std::pair<std::size_t, std::pair<int, int>>> subs;  // (position in sequence, (player, type))

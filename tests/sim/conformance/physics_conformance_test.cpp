@@ -10,7 +10,8 @@
 
 namespace {
 
-// Measured 0.99999 (total, 2 of 152421 off), 0.99985 (ball), 0.99999 (players) when written.
+// Measured 0.99999 (total: 1 of 152421 off, a post bounce whose outcome is within the input
+// rounding), 0.99985 (ball), 1.0 (players) when written.
 constexpr double kMinTotal = 0.99995, kMinBall = 0.9995, kMinPlayers = 0.99995;
 
 const std::string kDir = std::string(GLIDERS_FIXTURES) + "/physics/";
