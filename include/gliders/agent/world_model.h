@@ -202,6 +202,9 @@ class WorldModel {
   void add_player_type(const PlayerType& t);
   void on_change_player_type(const ChangePlayerType& c);
 
+  /// Feeds one parsed server message (`text` is its source, needed for the parameter
+  /// messages). Init replies set the side and unum; returns false for messages it ignores.
+  bool update(const Percept& p, std::string_view text);
   void update_sense_body(const SenseBody& sb);
   void update_see(const See& see);
   void update_hear(const Hear& h);
@@ -253,11 +256,14 @@ class WorldModel {
 // The say protocol: messages of at most 10 characters from the server's allowed set
 // (spec 4.1/4.11), sharing the ball and the speaker's view.
 namespace say {
-/// Ball position and velocity, team frame: 'b' + 9 chars (encoded in the speaker's team frame).
+// Items are concatenated into one say message (at most 10 characters in total), e.g.
+// encode_ball(...) + encode_self(...) is 8 + 5 = 13 characters: too long; send one or the other.
+// Characters come from [0-9A-Za-z+-] (6 bits each), all allowed in a quoted say.
+/// Ball position (0.05 m) and velocity (0.02 m/cycle, |v| <= 3), team frame: 'b' + 7 chars.
 std::string encode_ball(Vec2 pos, Vec2 vel);
-/// Speaker's own position: 'p' + 4 chars.
+/// Speaker's own position (0.1 m): 'p' + 4 chars.
 std::string encode_self(Vec2 pos);
-/// A player's position: 'o'/'t' (opponent/teammate) + unum char + 4 chars.
+/// A player's position (0.1 m): 'o'/'t' (opponent/teammate) + unum char + 4 chars.
 std::string encode_player(bool teammate, int unum, Vec2 pos);
 struct Decoded {
   enum class Kind : std::uint8_t { Ball, Self, Player } kind = Kind::Ball;
@@ -265,11 +271,12 @@ struct Decoded {
   bool teammate = false;
   int unum = 0;
 };
-/// Decodes one message (nullopt if it is not ours). Positions come back in the team frame.
-std::optional<Decoded> decode(std::string_view text);
+/// Decodes all items of one message (empty if it is not ours). Positions in the team frame.
+std::vector<Decoded> decode(std::string_view text);
 /// Largest quantisation error of encode/decode for positions (m) and velocities (m/cycle).
-inline constexpr double kPosResolution = 0.12;
-inline constexpr double kVelResolution = 0.05;
+inline constexpr double kBallPosResolution = 0.026;
+inline constexpr double kPlayerPosResolution = 0.051;
+inline constexpr double kVelResolution = 0.011;
 }  // namespace say
 
 }  // namespace gliders::agent
