@@ -1,0 +1,47 @@
+#pragma once
+// The UDP runner of `gliders server`: three shared ports (players/monitors, offline coach,
+// online coaches) on one address, a new reply socket per accepted client (as rcssserver), and
+// the two timers around the Stadium: real time (10 ms ticks paced by a steady clock) and synch
+// mode (no pacing; the think phase waits for every (done) or think_timeout_ms).
+#include <atomic>
+#include <cstdint>
+#include <memory>
+#include <string>
+
+#include "gliders/core/error.h"
+#include "gliders/server/stadium.h"
+
+namespace gliders::server {
+
+struct UdpServerConfig {
+  std::string address = "127.0.0.1";
+  StadiumOptions stadium;   ///< ports from stadium.sp.port / coach_port / olcoach_port (0 = ephemeral)
+  int think_timeout_ms = 1250;
+  bool print_progress = false;  ///< "Someone missed a cycle at T" etc. on stderr
+};
+
+struct UdpPorts {
+  int player = 0, trainer = 0, online_coach = 0;
+};
+
+class UdpServer {
+ public:
+  explicit UdpServer(UdpServerConfig config);
+  ~UdpServer();
+  /// Binds the three shared sockets; after this ports() gives the real port numbers.
+  Result<void> bind();
+  UdpPorts ports() const;
+  /// Plays until the Stadium finishes or request_stop(); closes the logs and returns their paths.
+  Result<LogPaths> run();
+  /// Thread- and signal-safe.
+  void request_stop() { stop_.store(true); }
+  const Stadium& stadium() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+  std::atomic<bool> stop_{false};
+};
+
+}  // namespace gliders::server

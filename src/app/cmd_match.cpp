@@ -1,0 +1,81 @@
+// `gliders match --left TEAM --right TEAM [--seed S] [--out DIR] [server::x=y ...]`: one match in
+// the in-process fast mode (no sockets, no sleeps), logs to DIR, final score on stdout.
+#include <fmt/core.h>
+
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "gliders/core/params.h"
+#include "gliders/server/match.h"
+#include "gliders/server/teams.h"
+#if __has_include("gliders/agent/teams.h")
+#include "gliders/agent/teams.h"
+#define GLIDERS_HAVE_AGENT_TEAMS 1
+#endif
+
+namespace gliders::app {
+
+namespace {
+struct MatchArgs {
+  std::string left, right, out = ".", date = "20260101000000-";
+  std::uint64_t seed = 1;
+  bool list = false;
+  std::vector<std::string> options;
+};
+
+server::TeamRegistry build_registry() {
+  server::TeamRegistry reg;
+#ifdef GLIDERS_HAVE_AGENT_TEAMS
+  gliders::agent::register_teams(reg);
+#endif
+  return reg;
+}
+}  // namespace
+
+Run add_match(CLI::App& app) {
+  auto args = std::make_shared<MatchArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "match",
+      "Play one match in the in-process fast mode (synch mode without sockets or sleeps; same seed and "
+      "teams give byte-identical logs). The log file names and the (result ...) message carry the date "
+      "given by --date (fixed default 20260101000000-), not the wall clock, so the bytes repeat.");
+  sub->add_option("--left", args->left, "left team (a name in the team registry)");
+  sub->add_option("--right", args->right, "right team");
+  sub->add_option("--seed", args->seed, "simulator seed (also the hetero player seed)")->capture_default_str();
+  sub->add_option("--out", args->out, "directory for the rcg and rcl")->capture_default_str();
+  sub->add_option("--date", args->date, "date prefix of the log names (YYYYmmddHHMMSS-)")->capture_default_str();
+  sub->add_flag("--list", args->list, "list the registered teams");
+  sub->add_option("options", args->options, "server::NAME=VALUE / player::NAME=VALUE options");
+  return [args]() -> int {
+    const server::TeamRegistry reg = build_registry();
+    if (args->list || args->left.empty() || args->right.empty()) {
+      if (reg.entries().empty()) fmt::print("no teams registered\n");
+      for (const auto& e : reg.entries()) fmt::print("{}\t{}\n", e.name, e.description);
+      return args->list ? 0 : 2;
+    }
+    server::MatchConfig cfg = server::MatchConfig::defaults();
+    cfg.seed = args->seed;
+    cfg.log_date = args->date;
+    if (args->date.size() >= 12) cfg.result_date = args->date.substr(0, 12);
+    cfg.sp.game_log_dir = args->out;
+    cfg.sp.text_log_dir = args->out;
+    auto w = apply_options(args->options, cfg.sp, cfg.pp);
+    if (!w) {
+      fmt::print(stderr, "gliders match: {}\n", w.error().to_string());
+      return 2;
+    }
+    for (const auto& m : *w) fmt::print(stderr, "warning: {}\n", m);
+    auto r = server::run_team_match(cfg, reg, args->left, args->right);
+    if (!r) {
+      fmt::print(stderr, "gliders match: {}\n", r.error().to_string());
+      return 1;
+    }
+    fmt::print("{} {} - {} {}\n", r->team_l, r->score_l, r->score_r, r->team_r);
+    if (!r->logs.rcg.empty()) fmt::print("rcg: {}\n", r->logs.rcg);
+    if (!r->logs.rcl.empty()) fmt::print("rcl: {}\n", r->logs.rcl);
+    return 0;
+  };
+}
+
+}  // namespace gliders::app

@@ -1,0 +1,118 @@
+// `gliders server [--address A] [--conf FILE]... [--seed S] [server::x=y ...]`: the simulator
+// over UDP, rcssserver-compatible (ports 6000/6001/6002, real-time or synch mode, logs).
+#include <fmt/core.h>
+
+#include <atomic>
+#include <chrono>
+#include <csignal>
+#include <ctime>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "commands.h"
+#include "gliders/core/params.h"
+#include "gliders/server/udp.h"
+
+namespace gliders::app {
+
+namespace {
+struct ServerArgs {
+  std::string address = "127.0.0.1";
+  std::vector<std::string> confs;
+  std::vector<std::string> options;
+  long long seed = -1;
+  std::string date;
+  bool quiet = false;
+};
+
+std::atomic<gliders::server::UdpServer*> g_server{nullptr};
+extern "C" void on_signal(int) {
+  if (auto* s = g_server.load()) s->request_stop();
+}
+}  // namespace
+
+Run add_server(CLI::App& app) {
+  auto args = std::make_shared<ServerArgs>();
+  CLI::App* sub = app.add_subcommand(
+      "server",
+      "The simulator over UDP (rcssserver 19 protocol): players and monitors on server::port (6000), "
+      "offline coach on server::coach_port (6001), online coaches on server::olcoach_port (6002); "
+      "real-time or server::synch_mode=true; logs as rcssserver (incomplete.rcg renamed at the end).");
+  sub->add_option("--address", args->address, "address to bind")->capture_default_str();
+  sub->add_option("--conf", args->confs, "rcssserver-style conf file(s) (server.conf / player.conf)");
+  sub->add_option("--seed", args->seed, "simulator seed (default: the time, as rcssserver)");
+  sub->add_option("--date", args->date, "date prefix of the log names (default: start time, log_date_format)");
+  sub->add_flag("--quiet", args->quiet, "no progress output");
+  sub->add_option("options", args->options, "server::NAME=VALUE / player::NAME=VALUE options");
+  return [args]() -> int {
+    server::UdpServerConfig cfg;
+    cfg.address = args->address;
+    ServerParams& sp = cfg.stadium.sp;
+    PlayerParams& pp = cfg.stadium.pp;
+    for (const auto& path : args->confs) {
+      std::ifstream in(path);
+      if (!in) {
+        fmt::print(stderr, "gliders server: cannot read {}\n", path);
+        return 2;
+      }
+      std::stringstream ss;
+      ss << in.rdbuf();
+      auto w = apply_conf(ss.str(), path, sp, pp);
+      if (!w) {
+        fmt::print(stderr, "gliders server: {}\n", w.error().to_string());
+        return 2;
+      }
+      for (const auto& m : *w) fmt::print(stderr, "warning: {}\n", m);
+    }
+    auto w = apply_options(args->options, sp, pp);
+    if (!w) {
+      fmt::print(stderr, "gliders server: {}\n", w.error().to_string());
+      return 2;
+    }
+    for (const auto& m : *w) fmt::print(stderr, "warning: {}\n", m);
+    const std::time_t now = std::time(nullptr);
+    cfg.stadium.seed = args->seed >= 0 ? static_cast<std::uint64_t>(args->seed) : static_cast<std::uint64_t>(now);
+    char buf[64];
+    std::tm tm{};
+    localtime_r(&now, &tm);
+    if (args->date.empty()) {
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wformat-nonliteral"
+      // log_date_format is the user's strftime format, as rcssserver takes it.
+      cfg.stadium.log_date = std::strftime(buf, sizeof buf, sp.log_date_format.c_str(), &tm) ? buf : "";
+#pragma GCC diagnostic pop
+    } else {
+      cfg.stadium.log_date = args->date;
+    }
+    cfg.stadium.result_date = std::strftime(buf, sizeof buf, "%Y%m%d%H%M", &tm) ? buf : "";
+    cfg.print_progress = !args->quiet;
+    server::UdpServer srv(cfg);
+    if (auto r = srv.bind(); !r) {
+      fmt::print(stderr, "gliders server: {}\n", r.error().to_string());
+      return 1;
+    }
+    const auto ports = srv.ports();
+    if (!args->quiet)
+      fmt::print(stderr, "gliders server: {} players/monitors {} trainer {} online coach {} ({})\n", args->address,
+                 ports.player, ports.trainer, ports.online_coach, sp.synch_mode ? "synch mode" : "real time");
+    g_server.store(&srv);
+    std::signal(SIGINT, on_signal);
+    std::signal(SIGTERM, on_signal);
+    auto r = srv.run();
+    g_server.store(nullptr);
+    if (!r) {
+      fmt::print(stderr, "gliders server: {}\n", r.error().to_string());
+      return 1;
+    }
+    const auto& W = srv.stadium().world();
+    fmt::print("{} {} - {} {}\n", W.teams[0].name.empty() ? "null" : W.teams[0].name, W.teams[0].score,
+               W.teams[1].score, W.teams[1].name.empty() ? "null" : W.teams[1].name);
+    if (!r->rcg.empty()) fmt::print("rcg: {}\n", r->rcg);
+    if (!r->rcl.empty()) fmt::print("rcl: {}\n", r->rcl);
+    return 0;
+  };
+}
+
+}  // namespace gliders::app

@@ -1,0 +1,201 @@
+// UDP runner: sockets, per-client reply sockets, real-time and synch timers around the Stadium.
+#include "gliders/server/udp.h"
+
+#include <poll.h>
+
+#include <asio.hpp>
+#include <chrono>
+#include <cstdio>
+#include <map>
+#include <thread>
+#include <vector>
+
+namespace gliders::server {
+
+using asio::ip::udp;
+using Clock = std::chrono::steady_clock;
+
+struct UdpServer::Impl {
+  UdpServerConfig cfg;
+  asio::io_context io;
+  std::unique_ptr<Stadium> st;
+  udp::socket player{io}, trainer{io}, olcoach{io};
+  std::map<udp::endpoint, Endpoint> ids;
+  std::map<Endpoint, udp::endpoint> addr;
+  std::map<Endpoint, udp::socket*> shared_of;  ///< the shared socket a client last wrote to
+  std::map<Endpoint, std::unique_ptr<udp::socket>> own;
+  Endpoint next_id = 1;
+  std::vector<char> buf = std::vector<char>(65536);
+
+  explicit Impl(UdpServerConfig c) : cfg(std::move(c)) {}
+
+  Result<void> open(udp::socket& s, int port) {
+    asio::error_code ec;
+    const auto ip = asio::ip::make_address(cfg.address, ec);
+    if (ec) return tl::unexpected(Error{"address", 0, cfg.address + ": " + ec.message()});
+    s.open(ip.is_v6() ? udp::v6() : udp::v4(), ec);
+    if (!ec) s.bind(udp::endpoint(ip, static_cast<unsigned short>(port)), ec);
+    if (ec) return tl::unexpected(Error{"bind", 0, cfg.address + ":" + std::to_string(port) + ": " + ec.message()});
+    s.non_blocking(true);
+    return {};
+  }
+
+  Endpoint id_of(const udp::endpoint& from) {
+    auto it = ids.find(from);
+    if (it != ids.end()) return it->second;
+    const Endpoint id = next_id++;
+    ids[from] = id;
+    addr[id] = from;
+    return id;
+  }
+
+  /// Reads every pending datagram of every socket into the Stadium. Returns the count.
+  int drain() {
+    int n = 0;
+    auto read = [&](udp::socket& s, ServerPort port, bool own_socket, Endpoint owner) {
+      for (;;) {
+        udp::endpoint from;
+        asio::error_code ec;
+        const std::size_t len = s.receive_from(asio::buffer(buf), from, 0, ec);
+        if (ec) return;
+        const Endpoint id = own_socket ? owner : id_of(from);
+        if (!own_socket) shared_of[id] = &s;
+        st->receive(id, port, own_socket, std::string_view(buf.data(), len));
+        ++n;
+      }
+    };
+    read(player, ServerPort::Player, false, 0);
+    read(olcoach, ServerPort::OnlineCoach, false, 0);
+    read(trainer, ServerPort::Trainer, false, 0);
+    for (auto& [id, s] : own) {
+      const ClientKind k = st->kind_of(id);
+      read(*s, k == ClientKind::OnlineCoach ? ServerPort::OnlineCoach
+                : k == ClientKind::Trainer  ? ServerPort::Trainer
+                                            : ServerPort::Player,
+           true, id);
+    }
+    return n;
+  }
+
+  void flush() {
+    for (Datagram& d : st->take_outgoing()) {
+      auto a = addr.find(d.to);
+      if (a == addr.end()) continue;
+      udp::socket* s = nullptr;
+      if (st->has_client(d.to)) {
+        auto& o = own[d.to];
+        if (!o) {
+          o = std::make_unique<udp::socket>(io);
+          asio::error_code ec;
+          o->open(a->second.protocol(), ec);
+          if (!ec) o->bind(udp::endpoint(asio::ip::make_address(cfg.address), 0), ec);
+          if (!ec) o->non_blocking(true);
+          if (ec) {
+            own.erase(d.to);
+            continue;
+          }
+        }
+        s = o.get();
+      } else {
+        auto sh = shared_of.find(d.to);
+        s = sh == shared_of.end() ? &player : sh->second;
+      }
+      d.text.push_back('\0');
+      asio::error_code ec;
+      s->send_to(asio::buffer(d.text), a->second, 0, ec);
+    }
+    // Reply sockets of clients that are gone.
+    for (auto it = own.begin(); it != own.end();) {
+      if (!st->has_client(it->first)) it = own.erase(it);
+      else ++it;
+    }
+  }
+
+  /// Waits up to `ms` for any socket to become readable.
+  void wait_readable(int ms) {
+    std::vector<pollfd> fds;
+    for (udp::socket* s : {&player, &olcoach, &trainer}) fds.push_back({s->native_handle(), POLLIN, 0});
+    for (auto& [id, s] : own) fds.push_back({s->native_handle(), POLLIN, 0});
+    ::poll(fds.data(), fds.size(), ms);
+  }
+};
+
+UdpServer::UdpServer(UdpServerConfig config) : impl_(std::make_unique<Impl>(std::move(config))) {}
+UdpServer::~UdpServer() = default;
+
+Result<void> UdpServer::bind() {
+  Impl& I = *impl_;
+  const ServerParams& sp = I.cfg.stadium.sp;
+  if (auto r = I.open(I.player, sp.port); !r) return r;
+  if (auto r = I.open(I.trainer, sp.coach_port); !r) return r;
+  if (auto r = I.open(I.olcoach, sp.olcoach_port); !r) return r;
+  // The Stadium reports the ports actually bound (ephemeral 0 -> the real number).
+  StadiumOptions o = I.cfg.stadium;
+  o.sp.port = I.player.local_endpoint().port();
+  o.sp.coach_port = I.trainer.local_endpoint().port();
+  o.sp.olcoach_port = I.olcoach.local_endpoint().port();
+  I.st = std::make_unique<Stadium>(std::move(o));
+  return {};
+}
+
+UdpPorts UdpServer::ports() const {
+  const Impl& I = *impl_;
+  if (!I.st) return {};
+  return {I.st->world().sp.port, I.st->world().sp.coach_port, I.st->world().sp.olcoach_port};
+}
+
+const Stadium& UdpServer::stadium() const { return *impl_->st; }
+
+Result<LogPaths> UdpServer::run() {
+  Impl& I = *impl_;
+  if (!I.st) return tl::unexpected(Error{"server", 0, "bind() first"});
+  Stadium& st = *I.st;
+  const bool synch = st.world().sp.synch_mode;
+  auto next = Clock::now();
+  int think_calls = 0;
+  while (!st.finished() && !stop_.load()) {
+    if (!synch) {
+      // Real time: one 10 ms tick per 10 ms of wall clock; the receive action is inside tick().
+      I.drain();
+      st.tick();
+      I.flush();
+      next += std::chrono::milliseconds(10);
+      const auto now = Clock::now();
+      if (next < now - std::chrono::milliseconds(100)) next = now;  // no catch-up bursts
+      while (Clock::now() < next && !stop_.load()) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(next - Clock::now()).count();
+        if (left > 0) I.wait_readable(static_cast<int>(left));
+        I.drain();
+      }
+      continue;
+    }
+    st.tick();
+    I.flush();
+    if (!st.thinking()) continue;
+    // Think phase (§1.4): before the kick-off give clients wall time to connect.
+    ++think_calls;
+    if (st.world().time <= 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const auto start = Clock::now();
+    bool timed_out = false;
+    for (;;) {
+      I.drain();
+      st.receive_phase();
+      I.flush();
+      if (st.barrier_met()) break;
+      if (Clock::now() - start > std::chrono::milliseconds(I.cfg.think_timeout_ms)) {
+        timed_out = true;
+        break;
+      }
+      if (stop_.load()) break;
+      I.wait_readable(1);
+    }
+    if (timed_out && st.world().time > 0 && I.cfg.print_progress)
+      std::fprintf(stderr, "Someone missed a cycle at %d\n", st.world().time);
+    st.end_think(timed_out);
+  }
+  (void)think_calls;
+  I.flush();
+  return st.close();
+}
+
+}  // namespace gliders::server
