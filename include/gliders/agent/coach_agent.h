@@ -1,0 +1,59 @@
+#pragma once
+// CoachAgent: the online coach as a sans-I/O gliders::Client (olcoach port). It connects with
+// (init TEAM (version V)), turns the eye on, follows see_global, and before the first kick-off
+// assigns heterogeneous types with change_player_type: the fastest types to the forwards, the
+// types that can sustain the highest speed on their stamina to the midfielders, the next
+// fastest to the defenders, the goalie keeps type 0 -- each type at most pt_max times. The
+// server tells the players their types (change_player_type broadcast), so no message is needed.
+// In synch mode it answers (think) with (done).
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gliders/agent/percept.h"
+#include "gliders/core/client.h"
+#include "gliders/core/params.h"
+#include "gliders/core/player_type.h"
+
+namespace gliders::agent {
+
+struct CoachConfig {
+  std::string team = "gliders";
+  double version = 19.0;
+  bool assign_types = true;
+};
+
+/// Type per unum (index 1..11) chosen for `types` under `pp` (pt_max); index 0 unused.
+std::array<int, 12> choose_player_types(const std::vector<PlayerType>& types,
+                                        const ServerParams& sp, const PlayerParams& pp);
+
+class CoachAgent : public Client {
+ public:
+  explicit CoachAgent(CoachConfig cfg);
+
+  ServerPort port() const override { return ServerPort::OnlineCoach; }
+  std::string init_message() override;
+  void on_datagram(std::string_view text, std::vector<std::string>& out) override;
+  bool finished() const override { return finished_; }
+
+  Side side() const { return side_; }
+  const GlobalState& last_see() const { return see_; }
+  int errors() const { return errors_; }
+  const std::vector<std::string>& error_texts() const { return error_texts_; }
+  bool types_assigned() const { return assigned_; }
+
+ private:
+  CoachConfig cfg_;
+  ServerParams sp_ = ServerParams::defaults();
+  PlayerParams pp_ = PlayerParams::defaults();
+  std::vector<PlayerType> types_;
+  Side side_ = Side::Left;
+  GlobalState see_;
+  bool connected_ = false, finished_ = false, assigned_ = false;
+  int errors_ = 0;
+  std::vector<std::string> error_texts_;
+  std::string play_mode_ = "before_kick_off";
+};
+
+}  // namespace gliders::agent

@@ -1,0 +1,119 @@
+// CoachAgent: online coach with the heterogeneous type assignment.
+#include "gliders/agent/coach_agent.h"
+
+#include <algorithm>
+
+#include <fmt/format.h>
+
+#include "gliders/agent/brain.h"
+
+namespace gliders::agent {
+
+std::array<int, 12> choose_player_types(const std::vector<PlayerType>& types,
+                                        const ServerParams& sp, const PlayerParams& pp) {
+  std::array<int, 12> out{};
+  out.fill(0);
+  if (types.empty()) return out;
+  std::vector<int> used(types.size(), 0);
+  const int pt_max = std::max(1, pp.pt_max);
+  auto id_index = [&](int id) {
+    for (std::size_t i = 0; i < types.size(); ++i)
+      if (types[i].id == id) return static_cast<int>(i);
+    return -1;
+  };
+  // Goalie keeps the default type (largest catchable area is not type-dependent in v19; the
+  // default type has the best stamina).
+  if (int i = id_index(0); i >= 0) {
+    out[1] = 0;
+    ++used[static_cast<std::size_t>(i)];
+  }
+  auto pick = [&](auto score) {
+    int best = -1;
+    double bs = -1e300;
+    for (std::size_t i = 0; i < types.size(); ++i) {
+      const bool free = used[i] < pt_max || (types[i].id == 0 && pp.allow_mult_default_type);
+      if (!free) continue;
+      const double s = score(types[i]);
+      if (s > bs) {
+        bs = s;
+        best = static_cast<int>(i);
+      }
+    }
+    if (best < 0) return 0;
+    ++used[static_cast<std::size_t>(best)];
+    return types[static_cast<std::size_t>(best)].id;
+  };
+  const auto speed = [&](const PlayerType& t) {
+    // fast, and not too short of stamina
+    return t.real_speed_max(sp) - 0.002 * std::max(0.0, t.stamina_drain_at_max_speed(sp));
+  };
+  const auto endurance = [&](const PlayerType& t) {
+    return t.sustainable_speed(sp) + 0.3 * t.real_speed_max(sp);
+  };
+  for (int u : {11, 9, 10}) out[static_cast<std::size_t>(u)] = pick(speed);
+  for (int u : {7, 8, 6}) out[static_cast<std::size_t>(u)] = pick(endurance);
+  for (int u : {2, 3, 4, 5}) out[static_cast<std::size_t>(u)] = pick(speed);
+  return out;
+}
+
+CoachAgent::CoachAgent(CoachConfig cfg) : cfg_(std::move(cfg)) {}
+
+std::string CoachAgent::init_message() {
+  return fmt::format("(init {} (version {}))", cfg_.team, format_number(cfg_.version));
+}
+
+void CoachAgent::on_datagram(std::string_view text, std::vector<std::string>& out) {
+  if (finished_) return;
+  auto p = parse_percept(text, sp_);
+  if (!p) return;
+  switch (p->kind) {
+    case PerceptKind::Init:
+      side_ = p->init.side;
+      connected_ = true;
+      out.emplace_back("(eye on)");
+      return;
+    case PerceptKind::ServerParam: (void)apply_server_param_message(text, sp_); return;
+    case PerceptKind::PlayerParam: (void)apply_player_param_message(text, pp_); return;
+    case PerceptKind::PlayerType: {
+      auto it = std::find_if(types_.begin(), types_.end(),
+                             [&](const PlayerType& t) { return t.id == p->player_type.id; });
+      if (it != types_.end()) *it = p->player_type;
+      else types_.push_back(p->player_type);
+      return;
+    }
+    case PerceptKind::SeeGlobal: {
+      see_ = std::move(p->global);
+      if (cfg_.assign_types && !assigned_ && play_mode_ == "before_kick_off" &&
+          types_.size() >= static_cast<std::size_t>(std::max(1, pp_.player_types))) {
+        int ours = 0;
+        for (const auto& pl : see_.players)
+          if (pl.team == cfg_.team) ++ours;
+        if (ours >= 11) {
+          const auto chosen = choose_player_types(types_, sp_, pp_);
+          for (int u = 1; u <= 11; ++u)
+            out.push_back(fmt::format("(change_player_type {} {})", u, chosen[static_cast<std::size_t>(u)]));
+          assigned_ = true;
+        }
+      }
+      return;
+    }
+    case PerceptKind::Hear:
+      if (p->hear.sender == HearSender::Referee) {
+        play_mode_ = p->hear.message;
+        if (play_mode_ == "time_over") {
+          out.emplace_back("(bye)");
+          finished_ = true;
+        }
+      }
+      return;
+    case PerceptKind::Think: out.emplace_back("(done)"); return;
+    case PerceptKind::Error:
+      if (!p->error.warning) ++errors_;
+      if (error_texts_.size() < 10) error_texts_.push_back(p->error.text);
+      if (!connected_ && !p->error.warning) finished_ = true;
+      return;
+    default: return;
+  }
+}
+
+}  // namespace gliders::agent
