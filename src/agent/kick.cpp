@@ -75,12 +75,17 @@ std::optional<KickResult> smart_kick(const Scene& s, Vec2 target, double speed,
   const double pd = s.self_type.player_decay, bd = s.sp.ball_decay;
 
   std::optional<KickResult> best;
+  // Multi-step plans must be exact with a margin: the direction to the target shifts a
+  // little as the ball moves round the player, and the plan is recomputed every cycle.
+  const auto ok = [&](const KickResult& r) {
+    return r.speed_error <= opt.speed_tolerance * (r.steps == 1 ? 1.0 : 0.4);
+  };
   const auto consider = [&](const Act& first, int steps, double achieved) {
     KickResult r{first, steps, u * achieved, std::fabs(achieved - speed)};
     if (!best) { best = r; return; }
-    const bool r_ok = r.speed_error <= opt.speed_tolerance, b_ok = best->speed_error <= opt.speed_tolerance;
+    const bool r_ok = ok(r), b_ok = ok(*best);
     if (r_ok != b_ok) { if (r_ok) best = r; return; }
-    if (r_ok) { if (r.steps < best->steps) best = r; return; }
+    if (r_ok && r.steps != best->steps) { if (r.steps < best->steps) best = r; return; }
     if (r.speed_error < best->speed_error - 1e-9) best = r;
   };
 
@@ -91,7 +96,7 @@ std::optional<KickResult> smart_kick(const Scene& s, Vec2 target, double speed,
     if (x >= 0.0)
       if (auto k = one_step_kick(s, s.self.pos, s.ball.pos, s.ball.vel, u * x)) consider(*k, 1, x);
   }
-  if (best && best->speed_error <= opt.speed_tolerance) return best;
+  if (best && ok(*best)) return best;
   if (opt.max_steps < 2) return best;
 
   // 2 and 3 steps through intermediate points
@@ -106,7 +111,7 @@ std::optional<KickResult> smart_kick(const Scene& s, Vec2 target, double speed,
     const double a1 = max_kick_accel(s, self1, s.self.body, q1);
     const double x2 = max_speed_along(u, bv1, a1, speed);
     if (x2 >= 0.0) consider(*k1, 2, x2);
-    if (opt.max_steps < 3 || (best && best->speed_error <= opt.speed_tolerance)) continue;
+    if (opt.max_steps < 3 || (best && ok(*best) && best->steps <= 2)) continue;
     for (const Vec2 q2 : ring_points(s, self2)) {
       const Vec2 v2 = q2 - q1;
       if (v2.r() > s.sp.ball_speed_max || (v2 - bv1).r() > a1 + 1e-9) continue;
