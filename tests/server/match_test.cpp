@@ -114,6 +114,24 @@ TEST(FastMatch, SameSeedSameBytesOtherSeedDiffers) {
   fs::remove_all(dir);
 }
 
+TEST(FastMatch, FullMatch6000Cycles) {
+  const fs::path dir = fresh_dir("full");
+  MatchConfig c = short_config(dir, 2026, 300);  // default half_time: 3000 cycles per half
+  auto r = run_match(c, testing::scripted_match_clients("Alpha", "Beta"));
+  ASSERT_TRUE(r) << r.error().to_string();
+  EXPECT_EQ(r->cycles, 6000);
+  auto game = log::read_rcg(r->logs.rcg);
+  ASSERT_TRUE(game) << game.error().to_string();
+  EXPECT_EQ(game->frames.back().cycle, 6000);
+  EXPECT_EQ(game->missing_cycles(), std::vector<int>{3000});
+  EXPECT_EQ(game->final_score(), std::make_pair(r->score_l, r->score_r));
+  // The scripted players do reach and kick the ball.
+  int kicks = 0;
+  for (const auto& p : game->frames.back().players) kicks += p.counters.kick;
+  EXPECT_GT(kicks, 0);
+  fs::remove_all(dir);
+}
+
 TEST(FastMatch, CompressedLogs) {
   const fs::path dir = fresh_dir("gz");
   MatchConfig c = short_config(dir, 5, 5);

@@ -46,6 +46,7 @@ class ScriptedPlayer : public Client {
       if (text.size() > 8) unum_ = std::atoi(std::string(text.substr(8, 2)).c_str());
     } else if (text.substr(0, 5) == "(see ") {
       ball_ = seen(text, "((b) ");
+      fresh_ = true;
       goal_ = seen(text, left_ ? "((g r) " : "((g l) ");
     } else if (text.substr(0, 11) == "(sense_body") {
       before_kick_off_ = text.find("before_kick_off") != std::string_view::npos;
@@ -75,10 +76,13 @@ class ScriptedPlayer : public Client {
       const double y = -20.0 + 4.0 * unum_;
       return "(move " + std::to_string(x) + " " + std::to_string(y) + ")";
     }
-    if (!ball_) return "(turn 60)";
+    // See messages come every second cycle (synch view, normal width): between two, keep
+    // going the way the last one said.
+    if (!ball_) return fresh_ ? "(turn 60)" : "(dash 60)";
     const auto [dist, dir] = *ball_;
     ball_.reset();
-    if (dist < 0.9) return "(kick 80 " + std::to_string(goal_ ? goal_->second : 0.0) + ")";
+    fresh_ = false;
+    if (dist < 1.0) return "(kick 80 " + std::to_string(goal_ ? goal_->second : 0.0) + ")";
     if (std::abs(dir) > 15.0) return "(turn " + std::to_string(dir) + ")";
     return "(dash 70)";
   }
@@ -89,6 +93,7 @@ class ScriptedPlayer : public Client {
   double version_;
   bool left_ = true;
   bool moved_ = false;
+  bool fresh_ = false;  ///< a see arrived since the last decision
   bool before_kick_off_ = true;
   bool time_over_ = false;
   int received_ = 0;
