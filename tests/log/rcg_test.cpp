@@ -1,6 +1,7 @@
 // The rcg readers against every recorded fixture log, with the counts of the fixtures README.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cctype>
 #include <string>
 #include <vector>
@@ -39,10 +40,29 @@ const Expect kFixtures[] = {
 
 class FixtureRead : public ::testing::TestWithParam<Expect> {};
 
+// The first differing line, for a readable failure.
+std::string first_difference(const std::string& a, const std::string& b) {
+  std::size_t i = 0;
+  while (i < a.size() && i < b.size() && a[i] == b[i]) ++i;
+  if (i == a.size() && i == b.size()) return "identical";
+  const std::size_t ls = i == 0 ? std::string::npos : a.rfind('\n', i - 1);
+  const std::size_t from = ls == std::string::npos ? 0 : ls + 1;
+  return "at byte " + std::to_string(i) + ":\n  want: " + a.substr(from, std::min<std::size_t>(300, a.size() - from)) +
+         "\n  got:  " + b.substr(from, std::min<std::size_t>(300, b.size() - from));
+}
+
+// Reads the fixture, checks the README's counts and, for the text formats, that writing the game
+// back gives the decompressed file byte for byte (one read per fixture keeps the suite fast).
 TEST_P(FixtureRead, CountsMatchTheReadme) {
   const Expect& e = GetParam();
-  auto g = read_rcg(fixture(e.file));
+  const std::string original = read_plain(fixture(e.file));
+  auto g = read_rcg_memory(read_bytes(fixture(e.file)), e.file);
   ASSERT_TRUE(g) << g.error().to_string();
+  if (e.format == Format::V4 || e.format == Format::V5 || e.format == Format::V6) {
+    const std::string written = write_rcg_text(*g, g->version);
+    EXPECT_EQ(written.size(), original.size());
+    EXPECT_TRUE(written == original) << first_difference(original, written);
+  }
   EXPECT_EQ(g->format, e.format);
   EXPECT_EQ(static_cast<int>(g->frames.size()), e.shows);
   EXPECT_EQ(static_cast<int>(g->repeated_shows()), e.repeated);

@@ -23,31 +23,8 @@ std::string first_difference(const std::string& a, const std::string& b) {
          "\n  got:  " + b.substr(from, std::min<std::size_t>(300, b.size() - from));
 }
 
-class TextRoundTrip : public ::testing::TestWithParam<const char*> {};
-
-TEST_P(TextRoundTrip, WritesBackByteForByte) {
-  const std::string path = fixture(GetParam());
-  const std::string original = read_plain(path);
-  auto g = read_rcg_memory(original, path);
-  ASSERT_TRUE(g) << g.error().to_string();
-  const std::string written = write_rcg_text(*g, g->version);
-  EXPECT_EQ(written.size(), original.size());
-  EXPECT_TRUE(written == original) << first_difference(original, written);
-}
-
-INSTANTIATE_TEST_SUITE_P(Fixtures, TextRoundTrip,
-                         ::testing::Values("rcg/v6-text-short.rcg.gz", "rcg/v6-servergzip-short.rcg.gz",
-                                           "rcg/v5-text-short.rcg.gz", "rcg/v4-text-short.rcg.gz",
-                                           "transcripts/20261214033839-HELIOS_A_0-vs-HELIOS_B_0.rcg.gz"));
-
-TEST(TextRoundTrip, FullMatchV6) {
-  const std::string path = fixture("rcg/full-v6-match.rcg.gz");
-  const std::string original = read_plain(path);
-  auto g = read_rcg_memory(original, path);
-  ASSERT_TRUE(g) << g.error().to_string();
-  const std::string written = write_rcg_v6_text(*g);
-  EXPECT_TRUE(written == original) << first_difference(original, written);
-}
+// The byte-for-byte write-back of every text fixture (v4, v5, v6, the full matches) is checked in
+// rcg_test.cpp together with the counts, so that each big fixture is read once.
 
 TEST(RcgWriter, GzipFileReadsBackEqual) {
   auto g = read_rcg(fixture("rcg/v6-text-short.rcg.gz"));
