@@ -211,7 +211,7 @@ Act BaseBrain::position_by_formation(const Scene& s) {
   const bool ours = table.our_ball();
   const Formation& f = ours ? cfg_.formations.offense : cfg_.formations.defense;
   Vec2 p = f.position(s.self.unum, s.ball.pos);
-  if (s.offside_line_x > 0.0) p.x = std::min(p.x, s.offside_line_x - 0.5);
+  if (s.offside_line_x > 0.0) p.x = std::min(p.x, s.offside_line_x - 1.0);
   GoToOptions opt;
   const double dist = p.dist(s.self.pos);
   opt.dist_thr = std::max(1.0, s.ball.pos.dist(p) * 0.08);

@@ -1,0 +1,180 @@
+// The base policy on hand-built scenes: shoot, pass, dribble, intercept, formation, goalie.
+#include <gtest/gtest.h>
+
+#include "gliders/agent/decision.h"
+#include "gliders/agent/goalie.h"
+#include "gliders/agent/neck.h"
+#include "skills_test_support.h"
+
+namespace gliders::agent {
+namespace {
+
+using testing::make_scene;
+using testing::player;
+using testing::simulate;
+
+bool starts_with(const std::string& s, const char* p) { return s.rfind(p, 0) == 0; }
+
+TEST(Decision, ShootsInFrontOfEmptyGoal) {
+  BaseBrain b;
+  Scene s = make_scene({38, 2}, 0.0, {38.6, 2.0});
+  const Act a = b.decide(s);
+  EXPECT_EQ(a.body, BodyCommand::Kick);
+  EXPECT_EQ(a.label, "shoot");
+  // and the ball goes in: simulate the kicks and the roll
+  Scene t = s;
+  BaseBrain b2;
+  for (int i = 0; i < 40; ++i) {
+    const Act k = b2.decide(t);
+    simulate(t, t.kickable() ? k : Act{});
+    if (t.ball.pos.x > 52.5) break;
+  }
+  EXPECT_GT(t.ball.pos.x, 52.5);
+  EXPECT_LT(std::fabs(t.ball.pos.y), t.sp.goal_width / 2.0);
+}
+
+TEST(Decision, PassesToFreeTeammate) {
+  BaseBrain b;
+  Scene s = make_scene({-10, 0}, 0.0, {-9.4, 0.0});
+  // opponents close in front: no dribble, no shot
+  for (int i = 0; i < 3; ++i) s.opponents.push_back(player(Team::Theirs, 2 + i, {-5.0, -2.0 + 2.0 * i}, 180.0));
+  s.teammates.push_back(player(Team::Ours, 9, {-6, 18}));
+  const Act a = b.decide(s);
+  EXPECT_EQ(a.body, BodyCommand::Kick);
+  EXPECT_EQ(a.label, "pass");
+}
+
+TEST(Decision, DribblesWhenNoPassIsSafe) {
+  BaseBrain b;
+  Scene s = make_scene({0, 0}, 0.0, {0.6, 0.0});
+  s.teammates.push_back(player(Team::Ours, 9, {-5, 30}));  // far behind and wide
+  s.opponents.push_back(player(Team::Theirs, 3, {-4, 28}));  // marking him
+  s.opponents.push_back(player(Team::Theirs, 4, {-2, 31}));
+  const Act a = b.decide(s);
+  EXPECT_EQ(a.body, BodyCommand::Kick);
+  EXPECT_EQ(a.label, "dribble");
+}
+
+TEST(Decision, InterceptsWhenFastest) {
+  BaseBrain b;
+  Scene s = make_scene({0, 0}, 0.0, {5, 3}, {-0.3, 0.0});
+  s.teammates.push_back(player(Team::Ours, 9, {20, 10}));
+  const Act a = b.decide(s);
+  EXPECT_TRUE(starts_with(a.label, "intercept")) << a.label;
+}
+
+TEST(Decision, GoesToFormationWhenTeammateIsFaster) {
+  BaseBrain b;
+  Scene s = make_scene({-20, -10}, 0.0, {10, 10});
+  s.self.unum = 2;
+  s.teammates.push_back(player(Team::Ours, 9, {11, 10}));
+  const Act a = b.decide(s);
+  EXPECT_TRUE(starts_with(a.label, "formation")) << a.label;
+}
+
+TEST(Decision, StaysOnsideOffTheBall) {
+  BaseBrain b;
+  Scene s = make_scene({30, 0}, 0.0, {20, 0});
+  s.self.unum = 11;
+  s.offside_line_x = 25.0;
+  s.teammates.push_back(player(Team::Ours, 9, {20.5, 0}));
+  // the formation places the centre forward beyond the line; the target is clamped
+  for (int i = 0; i < 60; ++i) simulate(s, b.decide(s));
+  EXPECT_LE(s.self.pos.x, 25.0);
+}
+
+TEST(Decision, TacklesOpponentWithBall) {
+  BaseBrain b;
+  Scene s = make_scene({0, 0}, 0.0, {0.9, 0.0});
+  s.self.pos = {0, 0};
+  // ball just outside our kickable area, at an opponent's feet
+  s.ball.pos = {1.3, 0.0};
+  s.opponents.push_back(player(Team::Theirs, 8, {1.9, 0.0}, 180.0));
+  const Act a = b.decide(s);
+  EXPECT_EQ(a.body, BodyCommand::Tackle);
+}
+
+TEST(Decision, BeforeKickOffMovesIntoOwnHalf) {
+  BaseBrain b;
+  for (int u = 1; u <= 11; ++u) {
+    Scene s = make_scene({10, 10}, 0.0, {0, 0});
+    s.self.unum = u;
+    s.self.goalie = u == 1;
+    s.mode.type = PlayModeType::BeforeKickOff;
+    s.mode.raw = "before_kick_off";
+    const Act a = b.decide(s);
+    ASSERT_EQ(a.body, BodyCommand::Move) << u;
+    EXPECT_LT(a.a1, 0.0);
+    EXPECT_GT(Vec2(a.a1, a.a2).dist({0, 0}), kCenterCircleRadius - 0.01);
+  }
+}
+
+TEST(Decision, NeckLooksAtBall) {
+  BaseBrain b;
+  Scene s = make_scene({0, 0}, 0.0, {5, 4});
+  s.teammates.push_back(player(Team::Ours, 9, {5.5, 4}));  // he takes the ball
+  s.self.unum = 6;
+  const Act a = b.decide(s);
+  ASSERT_TRUE(a.neck.has_value());
+  const double head = predicted_body(s, a) + s.self.neck + *a.neck;
+  EXPECT_LT(std::fabs(normalize_deg(head - Vec2(5, 4).th())), view_angle_deg(s.self.view_width) / 2.0);
+}
+
+TEST(Goalie, CatchesBallInArea) {
+  BaseBrain b;
+  Scene s = make_scene({-50, 0}, 0.0, {-49.2, 0.3}, {-0.5, 0.0});
+  s.self.unum = 1;
+  s.self.goalie = true;
+  s.opponents.push_back(player(Team::Theirs, 9, {-45, 0}));
+  // last touch by them
+  s.opponents.back().pos = {-45, 0};
+  const Act a = b.decide(s);
+  EXPECT_EQ(a.body, BodyCommand::Catch);
+}
+
+TEST(Goalie, NoCatchAfterOwnTeamsTouch) {
+  Scene s = make_scene({-50, 0}, 0.0, {-49.2, 0.3});
+  s.self.goalie = true;
+  EXPECT_FALSE(goalie_catch(s, true).has_value());
+  EXPECT_TRUE(goalie_catch(s, false).has_value());
+  s.ball.pos = {-30, 0};  // outside the penalty area
+  EXPECT_FALSE(goalie_catch(s, false).has_value());
+}
+
+TEST(Goalie, PositionBetweenBallAndGoal) {
+  Scene s = make_scene({-50, 0}, 0.0, {-30, 20});
+  const Vec2 p = goalie_position(s);
+  EXPECT_GT(p.y, 0.0);
+  EXPECT_LT(p.y, s.sp.goal_width / 2.0);
+  EXPECT_GT(p.x, -52.5);
+  EXPECT_LT(p.x, -46.0);
+}
+
+TEST(Goalie, FreeKickAfterCatchMovesThenKicksInTime) {
+  BaseBrain b;
+  Scene s = make_scene({-49, 0}, 0.0, {-48.6, 0.0});
+  s.self.unum = 1;
+  s.self.goalie = true;
+  s.mode.type = PlayModeType::FreeKick;
+  s.mode.side = Team::Ours;
+  s.mode.raw = "free_kick_l";
+  int moves = 0, kick_at = -1;
+  for (int i = 0; i < s.sp.drop_ball_time && kick_at < 0; ++i) {
+    const Act a = b.decide(s);
+    if (a.body == BodyCommand::Move) {
+      ++moves;
+      const Vec2 off = s.ball.pos - s.self.pos;
+      simulate(s, a);
+      s.ball.pos = s.self.pos + off;  // the held ball moves with the goalie
+      continue;
+    }
+    if (a.body == BodyCommand::Kick) kick_at = i;
+    simulate(s, a);
+  }
+  EXPECT_LE(moves, s.sp.goalie_max_moves);
+  EXPECT_GE(kick_at, 0);
+  EXPECT_LT(kick_at, s.sp.drop_ball_time);
+}
+
+}  // namespace
+}  // namespace gliders::agent
