@@ -49,6 +49,14 @@ TEST(PhysicsConformance, NoiseFreeFullMatch) {
   const auto* turn = find(rep->player_groups, "turn");
   ASSERT_NE(turn, nullptr);
   EXPECT_GE(turn->fraction(), 0.999);
+  for (const char* g : {"kick", "collision", "tackle"}) {
+    const auto* ball_g = find(rep->ball_groups, g);
+    ASSERT_NE(ball_g, nullptr) << g;
+    EXPECT_GE(ball_g->fraction(), 0.99) << g;
+    const auto* player_g = find(rep->player_groups, g);
+    ASSERT_NE(player_g, nullptr) << g;
+    EXPECT_GE(player_g->fraction(), 0.99) << g;
+  }
   EXPECT_GE(rep->stamina.fraction(), 0.9999);
   EXPECT_EQ(rep->unmatched_random, 0);
 }
