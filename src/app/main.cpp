@@ -23,6 +23,8 @@ int main(int argc, char** argv) {
       gliders::app::add_sensor_conformance,
       gliders::app::add_server,
       gliders::app::add_match,
+      gliders::app::add_player,
+      gliders::app::add_coach,
   };
   std::vector<std::pair<CLI::App*, gliders::app::Run>> runs;
   for (Adder add : adders) {

@@ -1,0 +1,68 @@
+// `gliders player --team NAME [--host H] [--port P] [--goalie] [--version V] [--policy base]
+//  [--reconnect UNUM]`: one player over UDP against an rcssserver-protocol server.
+#include <fmt/core.h>
+
+#include <atomic>
+#include <csignal>
+#include <memory>
+#include <string>
+
+#include "commands.h"
+#include "gliders/agent/decision.h"
+#include "gliders/agent/player_agent.h"
+#include "gliders/agent/udp_runner.h"
+
+namespace gliders::app {
+
+namespace {
+std::atomic<bool> g_player_stop{false};
+extern "C" void player_on_signal(int) { g_player_stop.store(true); }
+
+struct PlayerArgs {
+  std::string team, host = "127.0.0.1", policy = "base";
+  int port = 6000, reconnect = 0;
+  bool goalie = false;
+  double version = 19.0;
+};
+}  // namespace
+
+Run add_player(CLI::App& app) {
+  auto a = std::make_shared<PlayerArgs>();
+  CLI::App* sub = app.add_subcommand("player", "Run one Gliders player over UDP (rcssserver protocol v18/v19).");
+  sub->add_option("--team", a->team, "team name")->required();
+  sub->add_option("--host", a->host, "server host")->capture_default_str();
+  sub->add_option("--port", a->port, "server player port")->capture_default_str();
+  sub->add_flag("--goalie", a->goalie, "connect as the goalie");
+  sub->add_option("--version", a->version, "protocol version (18 or 19)")->capture_default_str()
+      ->check(CLI::IsMember({18.0, 19.0}));
+  sub->add_option("--policy", a->policy, "decision policy")->capture_default_str()
+      ->check(CLI::IsMember({std::string("base")}));
+  sub->add_option("--reconnect", a->reconnect, "reconnect as this uniform number instead of init");
+  return [a]() -> int {
+    agent::PlayerConfig cfg;
+    cfg.team = a->team;
+    cfg.goalie = a->goalie;
+    cfg.version = a->version;
+    cfg.reconnect_unum = a->reconnect;
+    agent::PlayerAgent player(cfg, agent::make_base_brain());
+    std::signal(SIGINT, player_on_signal);
+    std::signal(SIGTERM, player_on_signal);
+    agent::UdpRunnerOptions opt;
+    opt.host = a->host;
+    opt.port = a->port;
+    auto r = agent::run_udp(player, opt, &g_player_stop);
+    if (!r) {
+      fmt::print(stderr, "gliders player: {}\n", r.error().to_string());
+      return 1;
+    }
+    const auto& s = player.stats();
+    fmt::print(stderr, "gliders player {} {}: {} thinks, mean think {:.3f} ms, {} errors{}\n", a->team,
+               player.world().self().unum, s.thinks,
+               s.thinks ? static_cast<double>(s.think_ns_total) / static_cast<double>(s.thinks) / 1e6 : 0.0,
+               s.errors, r->timed_out ? " (server went silent)" : "");
+    for (const auto& e : s.first_errors) fmt::print(stderr, "  {}\n", e);
+    return player.connected() ? 0 : 1;
+  };
+}
+
+}  // namespace gliders::app
