@@ -68,10 +68,11 @@ bool is_before_kick_off(const GameMode& m) {
   return m.type == PlayModeType::BeforeKickOff || m.type == PlayModeType::AfterGoal;
 }
 
-bool anyone_else_touches(const Scene& s) {
+/// Someone else is at the ball (by our estimate).
+bool other_player_at_ball(const Scene& s, double margin) {
   for (const auto* list : {&s.teammates, &s.opponents})
     for (const auto& p : *list)
-      if (p.pos_count <= 1 && p.pos.dist(s.ball.pos) <= s.default_type.kickable_area(s.sp)) return true;
+      if (p.pos_count <= 2 && p.pos.dist(s.ball.pos) <= s.default_type.kickable_area(s.sp) + margin) return true;
   return false;
 }
 
@@ -94,7 +95,14 @@ void BaseBrain::remember(const Scene& s) {
   if (mem_.setplay_kicked) {
     ++mem_.lock_cycles;
     if (mem_.last_body == BodyCommand::Dash) mem_.dashed_since_kick = true;
-    if (anyone_else_touches(s) || mem_.lock_cycles > 300) {
+    // the set-play kick stops counting once another player has touched the ball: the ball's
+    // velocity changed beyond decay while somebody else was at it
+    bool touched = false;
+    if (mem_.prev_ball_vel && s.ball.vel_count == 0 && mem_.last_body != BodyCommand::Kick) {
+      const Vec2 expected = *mem_.prev_ball_vel * s.sp.ball_decay;
+      touched = (s.ball.vel - expected).r() > 0.3 + 0.1 * s.ball.vel.r() && other_player_at_ball(s, 0.8);
+    }
+    if (touched || mem_.lock_cycles > 300) {
       mem_.setplay_kicked = false;
       mem_.dashed_since_kick = false;
     }
@@ -105,6 +113,8 @@ void BaseBrain::remember(const Scene& s) {
   for (const auto& o : s.opponents)
     if (o.pos_count <= 1 && o.pos.dist(s.ball.pos) <= s.default_type.kickable_area(s.sp)) mem_.last_toucher = Team::Theirs;
   if (mem_.last_body == BodyCommand::Kick) mem_.last_toucher = Team::Ours;
+  mem_.prev_ball_vel.reset();
+  if (s.ball.vel_count == 0) mem_.prev_ball_vel = s.ball.vel;
 }
 
 Act BaseBrain::decide(const Scene& s) {

@@ -36,6 +36,7 @@ struct BaseMemory {
   Team last_toucher = Team::Neutral;
   int goalie_moves = 0;
   BodyCommand last_body = BodyCommand::None;
+  std::optional<Vec2> prev_ball_vel;  ///< last cycle's ball velocity, when it was observed
 };
 
 class BaseBrain : public Brain {
