@@ -984,7 +984,7 @@ std::string format_sensor_conformance(const SensorConformanceReport& r) {
   s += "sense_body fields:\n";
   for (const auto& [k, v] : r.sense_fields) row(k, v);
   if (!r.examples.empty()) {
-    s += "first mismatches:\n";
+    s += "first differences (mismatches, then texts not byte-identical):\n";
     for (const std::string& e : r.examples) s += "  " + e + "\n";
   }
   return s;

@@ -6,7 +6,12 @@
 //
 // Protocol support: players 7..19 (v18 and v19 give identical text; older versions drop the
 // parts they never had, §8.2/§8.3). `sensors_support_player_protocol` says which versions the
-// text generators serve; the init code must refuse the others.
+// text generators serve; the init code must refuse the others. Simplification: hear uses the
+// v8+ buffered delivery for every protocol (v7 clients would get theirs after sense_body too).
+//
+// World fields read: Player kinematics, stamina, counters, view, focus, ear, attention, arm,
+// tackle_cycles (` t`), foul_cycles, cards, collision flags, and the KICK state bit for the
+// ` k` flag (set by the kick, shown after the next step, as in the rcg).
 #include <cstdint>
 #include <string>
 #include <string_view>
