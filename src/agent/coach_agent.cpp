@@ -91,7 +91,8 @@ void CoachAgent::on_datagram(std::string_view text, std::vector<std::string>& ou
         if (ours >= 11) {
           const auto chosen = choose_player_types(types_, sp_, pp_);
           for (int u = 1; u <= 11; ++u)
-            out.push_back(fmt::format("(change_player_type {} {})", u, chosen[static_cast<std::size_t>(u)]));
+            if (chosen[static_cast<std::size_t>(u)] != current_types_[static_cast<std::size_t>(u)])
+              out.push_back(fmt::format("(change_player_type {} {})", u, chosen[static_cast<std::size_t>(u)]));
           assigned_ = true;
         }
       }
@@ -105,6 +106,10 @@ void CoachAgent::on_datagram(std::string_view text, std::vector<std::string>& ou
           finished_ = true;
         }
       }
+      return;
+    case PerceptKind::ChangePlayerType:
+      if (p->change_type.type && p->change_type.unum >= 1 && p->change_type.unum <= 11)
+        current_types_[static_cast<std::size_t>(p->change_type.unum)] = *p->change_type.type;
       return;
     case PerceptKind::Think: out.emplace_back("(done)"); return;
     case PerceptKind::Error:

@@ -54,6 +54,7 @@ class CoachAgent : public Client {
   int errors_ = 0;
   std::vector<std::string> error_texts_;
   std::string play_mode_ = "before_kick_off";
+  std::array<int, 12> current_types_{};  ///< our players' types as the server announced them
 };
 
 }  // namespace gliders::agent
