@@ -145,7 +145,7 @@ struct Stadium::Impl {
   int slow() const { return std::max(1, sp().slow_down_factor); }
 
   // ---------------------------------------------------------------- sending
-  void send(Endpoint ep, std::string text) { s.outgoing_.push_back(Datagram{ep, std::move(text)}); }
+  void send(Endpoint ep, std::string text) { s.outgoing_.push_back(Datagram{ep, std::move(text), false}); }
   void send_player(int index, std::string text) {
     if (index < 0 || index >= sim::kNumPlayers) return;
     if (const auto& ep = player_ep[static_cast<std::size_t>(index)]) send(*ep, std::move(text));
@@ -896,7 +896,7 @@ struct Stadium::Impl {
       if (it != conns.end() && !it->second.gone) {
         // A known client on the shared port (§1.1).
         if (it->second.version >= 8 || it->second.kind == ClientKind::Monitor) {
-          send(f.ep, "(error only_init_allowed_on_init_port)");
+          s.outgoing_.push_back(Datagram{f.ep, "(error only_init_allowed_on_init_port)", true});
         } else {
           it->second.inbox.emplace_back(t);
         }
@@ -1025,6 +1025,8 @@ Stadium::Stadium(StadiumOptions opts) : opts_(std::move(opts)) {
   w_.teams[1].score = w_.sp.start_goal_r;
   impl_ = std::make_unique<Impl>(*this);
   impl_->freeform_left = {w_.sp.say_coach_cnt_max, w_.sp.say_coach_cnt_max};
+  // The first asynchronous visual is due at send_step/4 (the timer's counter starts at 1).
+  impl_->next_async_vis = w_.sp.send_step * impl_->slow() * 0.25;
   impl_->open_logs();
 }
 

@@ -82,7 +82,7 @@ struct UdpServer::Impl {
       auto a = addr.find(d.to);
       if (a == addr.end()) continue;
       udp::socket* s = nullptr;
-      if (st->has_client(d.to)) {
+      if (st->has_client(d.to) && !d.from_shared_port) {
         auto& o = own[d.to];
         if (!o) {
           o = std::make_unique<udp::socket>(io);

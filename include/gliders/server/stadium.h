@@ -40,6 +40,9 @@ using Endpoint = std::uint64_t;
 struct Datagram {
   Endpoint to = 0;
   std::string text;  ///< without the trailing NUL (the UDP runner appends it)
+  /// Send it from the shared port the client wrote to, not from its own reply socket
+  /// (the answer to a known client writing to the shared port).
+  bool from_shared_port = false;
 };
 
 enum class ClientKind : std::uint8_t { None, Player, OnlineCoach, Trainer, Monitor };
