@@ -181,7 +181,7 @@ int opponent_margin(const Scene& s, Vec2 from, Vec2 vel, int max_steps, bool goa
 std::vector<KickPlan> shoot_candidates(const Scene& s) {
   std::vector<KickPlan> out;
   const Vec2 ball = s.ball.pos;
-  if (ball.dist({kPitchHalfLength, 0.0}) > 30.0) return out;
+  if (ball.dist({kPitchHalfLength, 0.0}) > 25.0) return out;
   const double half_goal = s.sp.goal_width / 2.0 - 0.6;
   const double speed = max_kick_speed_estimate(s);
   for (double y = -half_goal; y <= half_goal + 1e-9; y += half_goal / 6.0) {
@@ -197,7 +197,23 @@ std::vector<KickPlan> shoot_candidates(const Scene& s) {
   return out;
 }
 
-std::optional<KickPlan> best_shoot(const Scene& s) {
+std::optional<KickPlan> best_shoot(const Scene& s_in) {
+  // An unseen goalie is assumed in the middle of his goal: shots are rated against him anyway.
+  bool goalie_known = false;
+  for (const auto& o : s_in.opponents)
+    if (o.goalie && o.pos_count <= 30) goalie_known = true;
+  Scene with_goalie;
+  if (!goalie_known) {
+    with_goalie = s_in;
+    PlayerObject g;
+    g.team = Team::Theirs;
+    g.goalie = true;
+    g.pos = {kPitchHalfLength - 1.5, std::clamp(s_in.ball.pos.y * 0.1, -2.0, 2.0)};
+    g.body = 180.0;
+    g.pos_count = g.vel_count = g.body_count = 0;
+    with_goalie.opponents.push_back(g);
+  }
+  const Scene& s = goalie_known ? s_in : with_goalie;
   std::optional<KickPlan> best;
   for (auto p : shoot_candidates(s)) {
     const Vec2 vel = (p.target - s.ball.pos).with_length(p.first_speed);
