@@ -4,7 +4,7 @@
 # Convention (glob-based, nothing to register here):
 #   fuzz/<name>_fuzz.cpp  defines extern "C" int LLVMFuzzerTestOneInput(const uint8_t*, size_t)
 #                         and becomes the executable build/fuzz/fuzz/<name>_fuzz, linked against
-#                         every gliders_* library that exists. It must abort (e.g. __builtin_trap)
+#                         the parser libraries in GLIDERS_FUZZ_LIBS that exist. It must abort (e.g. __builtin_trap)
 #                         when an invariant of the code under test is broken, and return 0 else.
 #   fuzz/<name>.seeds     optional seed-corpus recipe that scripts/fuzz turns into a corpus taken
 #                         from ../shared/fixtures (format documented in scripts/fuzz).
@@ -35,8 +35,18 @@ function(gliders_fuzz_collect_libraries dir out)
   endforeach()
   set(${out} ${found} PARENT_SCOPE)
 endfunction()
+set(gliders_fuzz_all_libs)
+gliders_fuzz_collect_libraries(${CMAKE_SOURCE_DIR} gliders_fuzz_all_libs)
+# Only the libraries that hold parsers are instrumented and linked, so that the fuzz build
+# compiles a fraction of the project.
+set(GLIDERS_FUZZ_LIBS gliders_core gliders_sim gliders_log gliders_agent CACHE STRING
+  "Libraries linked into (and instrumented for) the fuzz targets")
 set(gliders_fuzz_libs)
-gliders_fuzz_collect_libraries(${CMAKE_SOURCE_DIR} gliders_fuzz_libs)
+foreach(lib ${gliders_fuzz_all_libs})
+  if(lib IN_LIST GLIDERS_FUZZ_LIBS)
+    list(APPEND gliders_fuzz_libs ${lib})
+  endif()
+endforeach()
 
 # Instrument the libraries too (coverage feedback and ASan/UBSan checks inside the code under
 # test), and give everything that links them the sanitizer runtimes.
