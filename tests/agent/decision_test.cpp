@@ -178,3 +178,42 @@ TEST(Goalie, FreeKickAfterCatchMovesThenKicksInTime) {
 
 }  // namespace
 }  // namespace gliders::agent
+
+namespace gliders::agent {
+namespace {
+
+TEST(Penalty, GoalieDefendsTheGoalNearTheBall) {
+  BaseBrain b;
+  // their penalty at the far end (x > 0 in our frame): the goalie stays at that goal and
+  // catches a ball that reaches him
+  Scene s = testing::make_scene({50, 0}, 180.0, {49.2, 0.2}, {0.5, 0.0});
+  s.self.unum = 1;
+  s.self.goalie = true;
+  s.mode.type = PlayModeType::PenaltyTaken;
+  s.mode.side = Team::Theirs;
+  s.mode.raw = "penalty_taken_r";
+  const Act a = b.decide(s);
+  EXPECT_EQ(a.body, BodyCommand::Catch) << a.label;
+}
+
+TEST(Penalty, TakerShootsOthersWait) {
+  BaseBrain b;
+  Scene s = testing::make_scene({-41, 0}, 180.0, {-41.6, 0.0});  // penalty spot at our end's side
+  s.self.unum = 9;
+  s.mode.type = PlayModeType::PenaltyReady;
+  s.mode.side = Team::Ours;
+  s.mode.raw = "penalty_ready_l";
+  // the taker is the nearest field player: self
+  const Act a = b.decide(s);
+  EXPECT_NE(a.label, "penalty_wait");
+  Scene t = s;
+  t.self.pos = {-30, 10};
+  t.teammates.push_back(testing::player(Team::Ours, 9, {-41, 0}));
+  t.self.unum = 5;
+  BaseBrain b2;
+  const Act w = b2.decide(t);
+  EXPECT_EQ(w.label, "penalty_wait");
+}
+
+}  // namespace
+}  // namespace gliders::agent

@@ -274,9 +274,9 @@ struct Decoded {
 /// Decodes all items of one message (empty if it is not ours). Positions in the team frame.
 std::vector<Decoded> decode(std::string_view text);
 /// Largest quantisation error of encode/decode for positions (m) and velocities (m/cycle).
-inline constexpr double kBallPosResolution = 0.026;
-inline constexpr double kPlayerPosResolution = 0.051;
-inline constexpr double kVelResolution = 0.011;
+inline constexpr double kBallPosResolution = 0.036;    ///< 0.05 m grid, diagonal
+inline constexpr double kPlayerPosResolution = 0.071;  ///< 0.1 m grid, diagonal
+inline constexpr double kVelResolution = 0.015;        ///< 0.02 m/cycle grid, diagonal
 }  // namespace say
 
 }  // namespace gliders::agent
