@@ -64,6 +64,34 @@ void BaseBrain::think(const WorldModel& world, CommandSet& out) {
 
 namespace {
 
+bool is_penalty_mode(const GameMode& m) {
+  using P = PlayModeType;
+  return m.type == P::PenaltySetup || m.type == P::PenaltyReady || m.type == P::PenaltyTaken ||
+         m.type == P::PenaltyKick || m.type == P::PenaltyMiss || m.type == P::PenaltyScore;
+}
+
+/// The scene seen from the other end (180 degree rotation). Body-relative commands (dash,
+/// turn, kick, catch, tackle directions) mean the same in both frames.
+Scene rotated_180(const Scene& s) {
+  Scene r = s;
+  const auto flip = [](Vec2 v) { return Vec2{-v.x, -v.y}; };
+  r.self.pos = flip(s.self.pos);
+  r.self.vel = flip(s.self.vel);
+  r.self.body = normalize_deg(s.self.body + 180.0);
+  r.ball.pos = flip(s.ball.pos);
+  r.ball.vel = flip(s.ball.vel);
+  r.ball.rpos = flip(s.ball.rpos);
+  r.ball.angle_from_self = normalize_deg(s.ball.angle_from_self + 180.0);
+  for (auto* list : {&r.teammates, &r.opponents})
+    for (auto& p : *list) {
+      p.pos = flip(p.pos);
+      p.vel = flip(p.vel);
+      p.body = normalize_deg(p.body + 180.0);
+      p.face = normalize_deg(p.face + 180.0);
+    }
+  return r;
+}
+
 bool is_before_kick_off(const GameMode& m) {
   return m.type == PlayModeType::BeforeKickOff || m.type == PlayModeType::AfterGoal;
 }
@@ -125,6 +153,16 @@ Act BaseBrain::decide(const Scene& s) {
     const Vec2 p = kick_off_position(s, cfg_.formations, s.self.unum);
     if (s.self.pos.dist(p) > 1.0 && s.self.move_count < 1000) a = Act::move(p).named("kick_off_move");
     else if (auto t = turn_to_point(s, s.ball.pos, 10.0)) a = t->named("kick_off_face");
+  } else if (is_penalty_mode(s.mode)) {
+    // penalty shoot-out: the server places the players; our taker plays the ball like in
+    // play on (shoot / dribble, multiple kicks allowed), our goalie defends like in play on
+    const bool ours = kicker == Team::Ours;
+    const bool taking = ours && !s.self.goalie && set_play_taker(s) == s.self.unum;
+    if (taking && s.mode.type != PlayModeType::PenaltySetup)
+      a = s.ball.pos.x < 0.0 ? play_on(rotated_180(s)) : play_on(s);  // attack the goal at the ball
+    else if (!ours && s.self.goalie) a = s.ball.pos.x > 0.0 ? goalie(rotated_180(s)) : goalie(s);
+    else if (auto t = turn_to_point(s, s.ball.pos, 10.0)) a = t->named("penalty_wait");
+    else a.label = "penalty_wait";
   } else if (s.self.goalie) {
     a = goalie(s);
   } else if (s.mode.is_play_on() || kicker == Team::Neutral) {
@@ -151,6 +189,7 @@ Act BaseBrain::decide(const Scene& s) {
       a = t->named("setplay_face");
     }
   }
+  if (a.label.empty()) a.label = "idle";
   after_decision(s, a);
   return a;
 }
@@ -242,8 +281,8 @@ Act BaseBrain::goalie(const Scene& s) {
     }
     if (set_play_taker(s) == s.self.unum) return set_play_taker_action(s, mem_.mode_cycles);
   }
-  if (s.mode.is_play_on() || kicker == Team::Neutral) {
-    if (auto c = goalie_catch(s, mem_.last_toucher == Team::Ours)) return *c;
+  if (s.mode.is_play_on() || kicker == Team::Neutral || is_penalty_mode(s.mode)) {
+    if (auto c = goalie_catch(s, mem_.last_toucher == Team::Ours && !is_penalty_mode(s.mode))) return *c;
     if (s.kickable() && !(mem_.setplay_kicked && mem_.dashed_since_kick)) {
       if (auto p = best_pass(s))
         if (p->target.x > s.ball.pos.x + 5.0)

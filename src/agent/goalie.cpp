@@ -23,7 +23,9 @@ Vec2 goalie_position(const Scene& s) {
 }
 
 std::optional<Act> goalie_catch(const Scene& s, bool back_pass_risk) {
-  if (!s.self.goalie || !s.mode.is_play_on() || back_pass_risk) return std::nullopt;
+  using P = PlayModeType;
+  const bool penalty = s.mode.type == P::PenaltyReady || s.mode.type == P::PenaltyTaken;
+  if (!s.self.goalie || !(s.mode.is_play_on() || penalty) || back_pass_risk) return std::nullopt;
   if (s.self.catch_ban > 0) return std::nullopt;
   const Vec2 b = s.ball.pos;
   if (!(b.x < -kPenaltyAreaX && std::fabs(b.y) < kPenaltyAreaHalfWidth)) return std::nullopt;

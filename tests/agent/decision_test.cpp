@@ -206,6 +206,12 @@ TEST(Penalty, TakerShootsOthersWait) {
   // the taker is the nearest field player: self
   const Act a = b.decide(s);
   EXPECT_NE(a.label, "penalty_wait");
+  // it plays towards the goal at the ball's end (x < 0 here)
+  ASSERT_EQ(a.body, BodyCommand::Kick) << a.label;
+  Scene k = s;
+  BaseBrain b3;
+  for (int i = 0; i < 6 && k.kickable(); ++i) testing::simulate(k, b3.decide(k));
+  EXPECT_LT(k.ball.vel.x, -1.0);
   Scene t = s;
   t.self.pos = {-30, 10};
   t.teammates.push_back(testing::player(Team::Ours, 9, {-41, 0}));
