@@ -226,3 +226,42 @@ TEST(StadiumMonitor, ParamsThenShows) {
 
 }  // namespace
 }  // namespace gliders::server
+
+namespace gliders::server {
+namespace {
+
+TEST(StadiumTrainer, CoachModeCommands) {
+  StadiumOptions o = quiet(true);
+  o.sp.coach = true;
+  Stadium st(o);
+  connect(st, 1, "(init A (version 19))");
+  auto r = connect(st, 5, "(init (version 19))", ServerPort::Trainer);
+  ASSERT_GE(r.size(), 21u);
+  EXPECT_EQ(r[0], "(init ok)");
+  EXPECT_EQ(connect(st, 6, "(init (version 19))", ServerPort::Trainer),
+            std::vector<std::string>{"(error already_have_offline_coach)"});
+  auto cmd = [&](const std::string& text) {
+    st.receive(5, ServerPort::Trainer, true, text);
+    st.receive_phase();
+    return texts_to(st.take_outgoing(), 5);
+  };
+  EXPECT_EQ(cmd("(move (ball) 10 -5)"), std::vector<std::string>{"(ok move)"});
+  EXPECT_DOUBLE_EQ(st.world().ball.pos.x, 10.0);
+  EXPECT_DOUBLE_EQ(st.world().ball.pos.y, -5.0);
+  EXPECT_EQ(cmd("(move (ball) 1 2 3 4)"), std::vector<std::string>{"(error illegal_command_form)"});
+  EXPECT_EQ(cmd("(move (player A 1) -20 3 90)"), std::vector<std::string>{"(ok move)"});
+  EXPECT_DOUBLE_EQ(st.world().player(0).pos.x, -20.0);
+  EXPECT_EQ(cmd("(change_mode play_on)"), std::vector<std::string>{"(ok change_mode)"});
+  EXPECT_EQ(st.world().mode, sim::PlayMode::PlayOn);
+  EXPECT_EQ(cmd("(change_mode no_such_mode)"), std::vector<std::string>{"(error illegal_mode)"});
+  EXPECT_EQ(cmd("(team_names)"), std::vector<std::string>{"(ok team_names (team l A))"});
+  EXPECT_EQ(cmd("(eye on)"), std::vector<std::string>{"(ok eye on)"});
+  EXPECT_EQ(cmd("(recover)"), std::vector<std::string>{"(ok recover)"});
+  auto look = cmd("(look)");
+  ASSERT_EQ(look.size(), 1u);
+  EXPECT_TRUE(starts(look[0], "(ok look "));
+  EXPECT_EQ(cmd("(frobnicate)"), std::vector<std::string>{"(error unknown_command)"});
+}
+
+}  // namespace
+}  // namespace gliders::server
