@@ -28,7 +28,7 @@ struct Stats {
 };
 
 struct Errors {
-  Stats self_pos, self_body, ball_pos, ball_vel, mates, opps;
+  Stats self_pos, self_body, ball_pos, ball_vel, mates, opps, ball_seen, ball_near;
   int players_near = 0, players_tracked = 0;
 };
 
@@ -61,6 +61,8 @@ Errors measure() {
       const Vec2 bp{f.ball.x, f.ball.y}, bv{f.ball.vx, f.ball.vy};
       if (w.ball().pos_count < 10) {
         e.ball_pos.v.push_back(w.ball().pos.dist(bp));
+        if (w.ball().pos_count == 0) e.ball_seen.v.push_back(w.ball().pos.dist(bp));
+        if (bp.dist(true_pos) < 20.0) e.ball_near.v.push_back(w.ball().pos.dist(bp));
         if (w.ball().vel_count < 10) e.ball_vel.v.push_back(w.ball().vel.dist(bv));
       }
       for (int s = 0; s < 2; ++s)
@@ -91,6 +93,8 @@ TEST(WorldModelAccuracy, AgainstTheGameLog) {
   std::printf("self pos   median %.3f p95 %.3f m (n=%zu)\n", e.self_pos.q(0.5), e.self_pos.q(0.95), e.self_pos.v.size());
   std::printf("self body  median %.3f p95 %.3f deg\n", e.self_body.q(0.5), e.self_body.q(0.95));
   std::printf("ball pos   median %.3f p95 %.3f m (n=%zu)\n", e.ball_pos.q(0.5), e.ball_pos.q(0.95), e.ball_pos.v.size());
+  std::printf("ball pos, seen this cycle: median %.3f p95 %.3f m (n=%zu)\n", e.ball_seen.q(0.5), e.ball_seen.q(0.95), e.ball_seen.v.size());
+  std::printf("ball pos, ball within 20 m: median %.3f p95 %.3f m (n=%zu)\n", e.ball_near.q(0.5), e.ball_near.q(0.95), e.ball_near.v.size());
   std::printf("ball vel   median %.3f p95 %.3f m/cycle (n=%zu)\n", e.ball_vel.q(0.5), e.ball_vel.q(0.95), e.ball_vel.v.size());
   std::printf("teammates  median %.3f p95 %.3f m (n=%zu, within 20 m)\n", e.mates.q(0.5), e.mates.q(0.95), e.mates.v.size());
   std::printf("opponents  median %.3f p95 %.3f m (n=%zu, within 20 m)\n", e.opps.q(0.5), e.opps.q(0.95), e.opps.v.size());
