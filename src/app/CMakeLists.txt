@@ -10,3 +10,5 @@ foreach(lib gliders_core gliders_sim gliders_log gliders_conformance gliders_vie
 endforeach()
 # Put the binary at a fixed, documented place: build/<config>/gliders.
 set_target_properties(gliders PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
+# Default inputs of `gliders bench` (the recorded full match).
+target_compile_definitions(gliders PRIVATE GLIDERS_FIXTURES_DIR="${GLIDERS_FIXTURES}")

@@ -28,32 +28,19 @@ bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-bool read_all(const std::string& path, std::string& data) {
-  std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return false;
-  char buf[1 << 16];
-  std::size_t n = 0;
-  while ((n = std::fread(buf, 1, sizeof buf, f)) > 0) data.append(buf, n);
-  const bool ok = std::ferror(f) == 0;
-  std::fclose(f);
-  return ok;
-}
-
 bool write_all(const std::string& path, const std::string& data) {
   if (path.empty() || path == "-") return std::fwrite(data.data(), 1, data.size(), stdout) == data.size();
-  std::FILE* f = std::fopen(path.c_str(), "wb");
-  if (!f) return false;
-  const bool ok = std::fwrite(data.data(), 1, data.size(), f) == data.size();
-  return std::fclose(f) == 0 && ok;
+  return log::write_file(path, data).has_value();
 }
 
 int run_convert(const ConvertArgs& a) {
   using clock = std::chrono::steady_clock;
-  std::string input;
-  if (!read_all(a.in, input)) {
-    fmt::print(stderr, "gliders convert: cannot read {}\n", a.in);
+  auto input_read = log::read_file(a.in);
+  if (!input_read) {
+    fmt::print(stderr, "gliders convert: {}\n", input_read.error().to_string());
     return 1;
   }
+  const std::string& input = *input_read;
   if (a.out.empty() && !a.text) {
     fmt::print(stderr, "gliders convert: give -o OUT (or --text to print a dump)\n");
     return 2;

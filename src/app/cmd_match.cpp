@@ -8,11 +8,7 @@
 #include "commands.h"
 #include "gliders/core/params.h"
 #include "gliders/server/match.h"
-#include "gliders/server/teams.h"
-#if __has_include("gliders/agent/teams.h")
-#include "gliders/agent/teams.h"
-#define GLIDERS_HAVE_AGENT_TEAMS 1
-#endif
+#include "team_registry.h"
 
 namespace gliders::app {
 
@@ -23,14 +19,6 @@ struct MatchArgs {
   bool list = false;
   std::vector<std::string> options;
 };
-
-server::TeamRegistry build_registry() {
-  server::TeamRegistry reg;
-#ifdef GLIDERS_HAVE_AGENT_TEAMS
-  gliders::agent::register_teams(reg);
-#endif
-  return reg;
-}
 }  // namespace
 
 Run add_match(CLI::App& app) {
@@ -48,7 +36,7 @@ Run add_match(CLI::App& app) {
   sub->add_flag("--list", args->list, "list the registered teams");
   sub->add_option("options", args->options, "server::NAME=VALUE / player::NAME=VALUE options");
   return [args]() -> int {
-    const server::TeamRegistry reg = build_registry();
+    const server::TeamRegistry reg = build_team_registry();
     if (args->list || args->left.empty() || args->right.empty()) {
       if (reg.entries().empty()) fmt::print("no teams registered\n");
       for (const auto& e : reg.entries()) fmt::print("{}\t{}\n", e.name, e.description);

@@ -63,6 +63,10 @@ std::string gzip(std::string_view data, int level) {
   return out;
 }
 
+}  // namespace gliders::log::detail
+
+namespace gliders::log {
+
 Result<std::string> read_file(const std::string& path) {
   std::FILE* f = std::fopen(path.c_str(), "rb");
   if (!f) return fail(path, 0, "cannot open file");
@@ -85,4 +89,5 @@ Result<void> write_file(const std::string& path, std::string_view data) {
   return {};
 }
 
-}  // namespace gliders::log::detail
+}  // namespace gliders::log
+

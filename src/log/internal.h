@@ -7,6 +7,8 @@
 #include "gliders/core/error.h"
 #include "gliders/log/rcg.h"
 
+#include "gliders/log/rcg_writer.h"
+
 namespace gliders::log::detail {
 
 inline bool is_gzip(std::string_view bytes) {
@@ -20,8 +22,8 @@ Result<std::string> gunzip(std::string_view bytes, std::string_view where, std::
 /// gzip (RFC 1952) of `data` at `level` (0-9), no file name, mtime 0 (like gzip -n).
 std::string gzip(std::string_view data, int level = 9);
 
-Result<std::string> read_file(const std::string& path);
-Result<void> write_file(const std::string& path, std::string_view data);
+using log::read_file;   // public in rcg_writer.h
+using log::write_file;
 
 /// Readers per format family. `data` is decompressed; they fill `out.game` and set out.error
 /// on the first bad record.

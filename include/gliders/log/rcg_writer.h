@@ -34,4 +34,8 @@ std::string gzip_bytes(std::string_view data, int level = 9);
 /// Inflates gzip data (several members allowed).
 Result<std::string> gunzip_bytes(std::string_view data);
 
+/// Whole-file read and write, with an Error naming the path (and the offset of a read error).
+Result<std::string> read_file(const std::string& path);
+Result<void> write_file(const std::string& path, std::string_view data);
+
 }  // namespace gliders::log
