@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cstdio>
 #include <memory>
+#include <type_traits>
+#include <algorithm>
 
 #include "gliders/agent/coach_agent.h"
 #include "gliders/agent/decision.h"
@@ -23,7 +25,24 @@ class Forward : public Client {
   explicit Forward(std::shared_ptr<T> c) : c_(std::move(c)) {}
   ServerPort port() const override { return c_->port(); }
   std::string init_message() override { return c_->init_message(); }
-  void on_datagram(std::string_view t, std::vector<std::string>& out) override { c_->on_datagram(t, out); }
+  void on_datagram(std::string_view t, std::vector<std::string>& out) override {
+    c_->on_datagram(t, out);
+    if constexpr (std::is_same_v<T, PlayerAgent>) {
+      // fullstate (right team only, for measuring): compare the self estimate, mirrored into
+      // the global frame, with the truth. Fullstate follows sense_body, so this is the
+      // predicted position of the cycle (before its see).
+      if (t.starts_with("(fullstate")) {
+        auto g = parse_fullstate(t);
+        if (!g) return;
+        const auto& w = c_->world();
+        if (!w.game_mode().is_play_on()) return;
+        for (const auto& p : g->players)
+          if (p.side == Side::Right && p.unum == w.self().unum)
+            self_errors->push_back(p.pos.dist(w.self().pos * -1.0));
+      }
+    }
+  }
+  std::vector<double>* self_errors = nullptr;
   bool finished() const override { return c_->finished(); }
 
  private:
@@ -38,6 +57,8 @@ TEST(AgentMatch, BaseVsBaseShortMatchWithoutErrors) {
   cfg.sp.penalty_shoot_outs = false;
   cfg.write_logs = false;
   cfg.seed = 7;
+  cfg.sp.fullstate_r = true;  // measuring only: the agents ignore fullstate
+  std::vector<double> right_self_errors;
   std::vector<std::shared_ptr<PlayerAgent>> players;
   std::vector<std::shared_ptr<CoachAgent>> coaches;
   std::vector<std::unique_ptr<Client>> clients;
@@ -48,7 +69,9 @@ TEST(AgentMatch, BaseVsBaseShortMatchWithoutErrors) {
       pc.team = team;
       pc.goalie = u == 1;
       players.push_back(std::make_shared<PlayerAgent>(pc, make_base_brain()));
-      clients.push_back(std::make_unique<Forward<PlayerAgent>>(players.back()));
+      auto f = std::make_unique<Forward<PlayerAgent>>(players.back());
+      f->self_errors = &right_self_errors;
+      clients.push_back(std::move(f));
     }
     CoachConfig cc;
     cc.team = team;
@@ -76,6 +99,15 @@ TEST(AgentMatch, BaseVsBaseShortMatchWithoutErrors) {
     ns += p->stats().think_ns_total;
     ns_max = std::max(ns_max, p->stats().think_ns_max);
   }
+  // The right team plays in the mirrored team frame: its self-localisation must hold too.
+  ASSERT_GT(right_self_errors.size(), 1000u);
+  std::sort(right_self_errors.begin(), right_self_errors.end());
+  const double med = right_self_errors[right_self_errors.size() / 2];
+  const double p95 = right_self_errors[right_self_errors.size() * 95 / 100];
+  std::printf("right team self position (predicted, before see): median %.3f p95 %.3f m (n=%zu)\n", med, p95,
+              right_self_errors.size());
+  EXPECT_LT(med, 0.5);
+  EXPECT_LT(p95, 2.0);
   for (const auto& c : coaches) {
     EXPECT_EQ(c->errors(), 0) << (c->error_texts().empty() ? "" : c->error_texts()[0]);
     EXPECT_TRUE(c->types_assigned());
