@@ -17,6 +17,7 @@ Run add_convert(CLI::App& app);  // cmd_convert.cpp
 Run add_sensor_conformance(CLI::App& app);  // cmd_sensor_conformance.cpp
 Run add_server(CLI::App& app);  // cmd_server.cpp
 Run add_match(CLI::App& app);  // cmd_match.cpp
+Run add_bench(CLI::App& app);  // cmd_bench.cpp
 Run add_player(CLI::App& app);  // cmd_player.cpp
 Run add_coach(CLI::App& app);  // cmd_coach.cpp
 

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
       gliders::app::add_sensor_conformance,
       gliders::app::add_server,
       gliders::app::add_match,
+      gliders::app::add_bench,
       gliders::app::add_player,
       gliders::app::add_coach,
   };
