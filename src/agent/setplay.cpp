@@ -21,8 +21,11 @@ int set_play_taker(const Scene& s) {
       if (m.goalie) return m.unum;
     return 1;
   }
-  int best = s.self.goalie ? 0 : s.self.unum;
-  double best_d = s.self.goalie ? 1e9 : s.self.pos.dist(s.ball.pos);
+  // The nearest teammate by our estimate; we also go when we are within 1 m of the nearest
+  // (two estimates that disagree must not leave the ball untaken; a kick by a second taker
+  // after the first is legal).
+  int best = 0;
+  double best_d = 1e9;
   for (const auto& m : s.teammates) {
     if (m.goalie || m.unum == 0 || m.pos_count > 20) continue;
     const double d = m.pos.dist(s.ball.pos);
@@ -31,6 +34,7 @@ int set_play_taker(const Scene& s) {
       best_d = d;
     }
   }
+  if (!s.self.goalie && s.self.pos.dist(s.ball.pos) <= best_d + 1.0) return s.self.unum;
   return best;
 }
 
