@@ -21,9 +21,8 @@ int set_play_taker(const Scene& s) {
       if (m.goalie) return m.unum;
     return 1;
   }
-  // The nearest teammate by our estimate; we also go when we are within 1 m of the nearest
-  // (two estimates that disagree must not leave the ball untaken; a kick by a second taker
-  // after the first is legal).
+  // The nearest teammate by our estimate (a tolerance that sends two takers was tried: the
+  // second one hovering at the ball confused the set-play lock and caused free-kick faults).
   int best = 0;
   double best_d = 1e9;
   for (const auto& m : s.teammates) {
@@ -34,7 +33,7 @@ int set_play_taker(const Scene& s) {
       best_d = d;
     }
   }
-  if (!s.self.goalie && s.self.pos.dist(s.ball.pos) <= best_d + 1.0) return s.self.unum;
+  if (!s.self.goalie && s.self.pos.dist(s.ball.pos) <= best_d) return s.self.unum;
   return best;
 }
 
@@ -83,7 +82,10 @@ Act set_play_taker_action(const Scene& s, int mode_cycles) {
       if (auto k = execute_plan(s, *sh)) return k->named("taker_shoot");
   }
   if (auto p = best_pass(s)) {
-    if (auto k = execute_plan(s, *p)) return k->named("taker_pass");
+    // a goal kick is in play only once the ball has left our penalty area: no pass inside it
+    const bool in_own_area = p->target.x < -kPenaltyAreaX + 2.0 && std::fabs(p->target.y) < kPenaltyAreaHalfWidth + 2.0;
+    if (!(s.mode.type == PlayModeType::GoalKick && in_own_area))
+      if (auto k = execute_plan(s, *p)) return k->named("taker_pass");
   }
   if (s.mode.type == PlayModeType::KickOff) {
     // nobody open: play it back to the nearest teammate anyway

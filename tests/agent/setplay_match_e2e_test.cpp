@@ -84,6 +84,7 @@ TEST(SetPlayMatch, BaseVsBaseRestartsInTime) {
 
   std::map<std::string, int> counts;
   int restarts = 0, late = 0, faults = 0, longest = 0;
+  std::string longest_mode;
   for (std::size_t i = 0; i < modes.size(); ++i) {
     const std::string& m = modes[i].mode;
     counts[m.substr(0, m.find_last_of('_'))]++;
@@ -91,12 +92,16 @@ TEST(SetPlayMatch, BaseVsBaseRestartsInTime) {
     if (!is_restart(m) || i + 1 >= modes.size()) continue;
     ++restarts;
     const int dur = modes[i + 1].time - modes[i].time;
-    longest = std::max(longest, dur);
+    if (dur > longest) {
+      longest = dur;
+      longest_mode = m + " at " + std::to_string(modes[i].time);
+    }
     if (modes[i + 1].mode.rfind("drop_ball", 0) == 0) ++late;
   }
   std::printf("match %d - %d in %.1f s wall (%.3f ms per player-cycle incl. server); %d restarts, "
-              "longest %d cycles, %d became drop balls, %d free-kick faults\n",
-              r->score_l, r->score_r, secs, secs * 1000.0 / (r->cycles * 22.0), restarts, longest, late, faults);
+              "longest %d cycles (%s), %d became drop balls, %d free-kick faults\n",
+              r->score_l, r->score_r, secs, secs * 1000.0 / (r->cycles * 22.0), restarts, longest,
+              longest_mode.c_str(), late, faults);
   for (const auto& [k, v] : counts) std::printf("  %s: %d\n", k.c_str(), v);
   EXPECT_GT(restarts, 0);
   EXPECT_EQ(late, 0);

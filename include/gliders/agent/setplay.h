@@ -8,8 +8,7 @@
 namespace gliders::agent {
 
 /// Our player who takes the current restart: the goalie for goal kicks (and free kicks in our
-/// penalty area), otherwise the field player nearest to the ball; self also when within 1 m
-/// of the nearest teammate's distance (estimates differ between players).
+/// penalty area), otherwise the field player nearest to the ball (self included; ties to self).
 int set_play_taker(const Scene& s);
 
 /// Cycles the taker waits at the ball before kicking (teammates get into place). Always well
