@@ -8,14 +8,25 @@
 
 namespace gliders::agent {
 
+namespace {
+double int_pow(double base, int n) {
+  double r = 1.0;
+  for (int i = 0; i < n; ++i) r *= base;
+  return r;
+}
+// tan(12 deg): below this control/distance ratio the 12-degree turn tolerance wins, and the
+// atan2 (a tenth of all agent time when it ran on every call) is not needed.
+constexpr double kTan12 = 0.21255656167002213;
+}  // namespace
+
 int player_reach_steps(const PlayerType& t, const ServerParams& sp, Vec2 pos, Vec2 vel,
-                       double body, Vec2 target, double control, bool body_known) {
+                       double body, Vec2 target, double control, bool body_known, int cap) {
   const double decay = t.player_decay;
   const Vec2 rel0 = target - pos;
   double dist = rel0.r();
   if (dist <= control) return 0;
   // turns needed to point the body at the target
-  const double tol = std::max(12.0, std::atan2(control, dist) * kRad2Deg);
+  const double tol = control > kTan12 * dist ? std::atan2(control, dist) * kRad2Deg : 12.0;
   double angle = body_known ? AngleDeg(rel0.th() - body).abs() : 180.0;
   double speed = vel.r();
   int turns = body_known ? 0 : 1;
@@ -25,23 +36,33 @@ int player_reach_steps(const PlayerType& t, const ServerParams& sp, Vec2 pos, Ve
     ++turns;
   }
   // drift while turning
-  const Vec2 drift = turns > 0 ? vel * ((1.0 - std::pow(decay, turns)) / (1.0 - decay)) : Vec2{};
+  const double decay_turns = int_pow(decay, turns);
+  const Vec2 drift = turns > 0 ? vel * ((1.0 - decay_turns) / (1.0 - decay)) : Vec2{};
   const Vec2 start = pos + drift;
   const Vec2 rel = target - start;
   dist = rel.r() - control;
   if (dist <= 0.0) return turns;
   const Vec2 u = rel.with_length(1.0);
-  double v = std::max(0.0, vel.dot(u) * std::pow(decay, turns));
+  double v = std::max(0.0, vel.dot(u) * decay_turns);
   const double accel = std::min(sp.max_dash_power * t.dash_power_rate * t.effort_max, sp.player_accel_max);
+  const double vmax = t.player_speed_max;
+  // Once a dash is capped at vmax and the decayed speed plus one dash reaches vmax again, every
+  // further step covers exactly vmax: finish in closed form instead of stepping.
+  const bool holds_max = vmax * decay + accel >= vmax;
   double covered = 0.0;
   int k = 0;
-  while (covered + 1e-9 < dist && k < 300) {
-    v = std::min(v + accel, t.player_speed_max);
+  while (covered + 1e-9 < dist && k < 300 && turns + k <= cap) {
+    const bool capped = v + accel >= vmax;
+    v = std::min(v + accel, vmax);
     covered += v;
     v *= decay;
     ++k;
+    if (capped && holds_max && covered + 1e-9 < dist) {
+      k += static_cast<int>(std::ceil((dist - covered - 1e-9) / vmax));
+      break;
+    }
   }
-  return turns + k;
+  return turns + std::min(k, 300);
 }
 
 InterceptTable intercept_table(const Scene& s, int max_steps) {
@@ -57,7 +78,8 @@ InterceptTable intercept_table(const Scene& s, int max_steps) {
     InterceptEntry e;
     for (int n = 0; n <= max_steps; ++n) {
       const Vec2 bp = path[static_cast<std::size_t>(n)];
-      const int r = player_reach_steps(t, s.sp, pos, vel, body, bp, control, body_known) - bonus;
+      if (reach_steps_lower_bound(t, pos, vel, bp, control) - bonus > n) continue;
+      const int r = player_reach_steps(t, s.sp, pos, vel, body, bp, control, body_known, n + bonus + 1) - bonus;
       if (r <= n) {
         e.steps = n;
         e.point = bp;

@@ -169,8 +169,11 @@ int opponent_margin(const Scene& s, Vec2 from, Vec2 vel, int max_steps, bool goa
       const bool in_area = bp.x > kPenaltyAreaX && std::fabs(bp.y) < kPenaltyAreaHalfWidth;
       const double c = (goalie_catch && o.goalie && in_area) ? t.max_catchable_length(s.sp)
                                                              : t.kickable_area(s.sp);
+      // Past n + worst + bonus - 1 steps an opponent cannot lower `worst`: skip or stop there.
+      if (reach_steps_lower_bound(t, o.pos, o.vel, bp, c) - bonus - n >= worst) continue;
       const int reach =
-          player_reach_steps(t, s.sp, o.pos, o.vel, o.body, bp, c, o.body_count < 2) - bonus;
+          player_reach_steps(t, s.sp, o.pos, o.vel, o.body, bp, c, o.body_count < 2, n + worst + bonus - 1) -
+          bonus;
       worst = std::min(worst, reach - n);
       if (worst < -2) return worst;
     }
