@@ -20,5 +20,6 @@ Run add_match(CLI::App& app);  // cmd_match.cpp
 Run add_bench(CLI::App& app);  // cmd_bench.cpp
 Run add_player(CLI::App& app);  // cmd_player.cpp
 Run add_coach(CLI::App& app);  // cmd_coach.cpp
+Run add_tournament(CLI::App& app);  // cmd_tournament.cpp
 
 }  // namespace gliders::app

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
       gliders::app::add_bench,
       gliders::app::add_player,
       gliders::app::add_coach,
+      gliders::app::add_tournament,
   };
   std::vector<std::pair<CLI::App*, gliders::app::Run>> runs;
   for (Adder add : adders) {

@@ -1,0 +1,16 @@
+if(NOT TARGET gliders_tournament)
+  return()
+endif()
+find_package(SQLite3 REQUIRED)
+add_executable(gliders_tournament_tests test_stats.cpp test_store.cpp)
+target_link_libraries(gliders_tournament_tests PRIVATE gliders_tournament GTest::gtest_main gliders_warnings)
+gtest_discover_tests(gliders_tournament_tests PROPERTIES LABELS unit)
+
+if(TARGET gliders)
+  add_executable(gliders_tournament_e2e_tests test_e2e.cpp)
+  target_link_libraries(gliders_tournament_e2e_tests PRIVATE SQLite::SQLite3 nlohmann_json::nlohmann_json
+                        GTest::gtest_main gliders_warnings)
+  target_compile_definitions(gliders_tournament_e2e_tests PRIVATE GLIDERS_BIN="$<TARGET_FILE:gliders>")
+  add_dependencies(gliders_tournament_e2e_tests gliders)
+  gtest_discover_tests(gliders_tournament_e2e_tests PROPERTIES LABELS e2e TIMEOUT 300)
+endif()
