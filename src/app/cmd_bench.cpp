@@ -47,6 +47,13 @@ double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
 
+double cpu_seconds() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return static_cast<double>(ru.ru_utime.tv_sec + ru.ru_stime.tv_sec) +
+         static_cast<double>(ru.ru_utime.tv_usec + ru.ru_stime.tv_usec) / 1e6;
+}
+
 long peak_rss_kib() {
   rusage ru{};
   getrusage(RUSAGE_SELF, &ru);
@@ -89,12 +96,17 @@ Run add_bench(CLI::App& app) {
 
     // 1. Fast-mode matches.
     double match_seconds = 0.0;
+    const double cpu0 = cpu_seconds();
     std::int64_t steps = 0;
     std::uint64_t signature = 0xcbf29ce484222325ULL;
     std::vector<std::string> scores;
     for (int g = 0; g < args->games; ++g) {
       server::MatchConfig cfg = server::MatchConfig::defaults();
       cfg.seed = args->seed + static_cast<std::uint64_t>(g);
+      // As the reference match (and the fixtures): regular time only, no extra halves or
+      // penalty shoot-out after a draw.
+      cfg.sp.nr_extra_halfs = 0;
+      cfg.sp.penalty_shoot_outs = false;
       cfg.sp.game_log_dir = out.string();
       cfg.sp.text_log_dir = out.string();
       const auto t0 = std::chrono::steady_clock::now();
@@ -120,6 +132,7 @@ Run add_bench(CLI::App& app) {
       }
     }
     const double per_match = match_seconds / args->games;
+    const double cpu_per_match = (cpu_seconds() - cpu0) / args->games;
     const long rss_after_matches = peak_rss_kib();
 
     // 2. Replay conversion of a full recorded match.
@@ -150,6 +163,8 @@ Run add_bench(CLI::App& app) {
     md += fmt::format("| full match, fast mode ({} vs {}, {} game(s), {} steps each) | {:.2f} s | {:.0f} s (rcssserver 19 synch mode, agent2d vs agent2d) | {:.1f}x faster |\n",
                       args->team, args->team, args->games, steps / args->games, per_match,
                       kRealServerSynchMatchSeconds, kRealServerSynchMatchSeconds / per_match);
+    md += fmt::format("| the same, CPU time of this process (what a quiet machine would take) | {:.2f} s | {:.0f} s | {:.1f}x |\n",
+                      cpu_per_match, kRealServerSynchMatchSeconds, kRealServerSynchMatchSeconds / cpu_per_match);
     md += fmt::format("| full-match replay ({} frames) | {:.0f} KB | {:.1f} MB text, {:.1f} MB gzipped (Gliders2012 replay) | {:.1f}x / {:.1f}x smaller |\n",
                       game->frames.size(), replay.size() / 1000.0, kPaperReplayBytes / 1e6, kPaperReplayGzBytes / 1e6,
                       kPaperReplayBytes / static_cast<double>(replay.size()),
