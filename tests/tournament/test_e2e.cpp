@@ -56,7 +56,7 @@ int wait_bounded(pid_t pid, std::chrono::seconds limit) {
 struct Row {
   int idx, a_left, score_a, score_b, gd;
   double duration;
-  std::string status;
+  std::string status, reason;
 };
 
 std::vector<Row> rows(const fs::path& db_path) {
@@ -68,12 +68,13 @@ std::vector<Row> rows(const fs::path& db_path) {
   }
   sqlite3_busy_timeout(db, 2000);
   sqlite3_stmt* q = nullptr;
-  if (sqlite3_prepare_v2(db, "SELECT idx, a_left, score_a, score_b, goal_diff, duration_s, status FROM games ORDER BY idx",
+  if (sqlite3_prepare_v2(db, "SELECT idx, a_left, score_a, score_b, goal_diff, duration_s, status, reason FROM games ORDER BY idx",
                          -1, &q, nullptr) == SQLITE_OK) {
     while (sqlite3_step(q) == SQLITE_ROW)
       out.push_back({sqlite3_column_int(q, 0), sqlite3_column_int(q, 1), sqlite3_column_int(q, 2),
                      sqlite3_column_int(q, 3), sqlite3_column_int(q, 4), sqlite3_column_double(q, 5),
-                     reinterpret_cast<const char*>(sqlite3_column_text(q, 6))});
+                     reinterpret_cast<const char*>(sqlite3_column_text(q, 6)),
+                     reinterpret_cast<const char*>(sqlite3_column_text(q, 7))});
   }
   sqlite3_finalize(q);
   sqlite3_close(db);
@@ -151,5 +152,44 @@ TEST(TournamentE2E, KilledRunResumesWithEveryGameOnce) {
   st = wait_bounded(third, std::chrono::seconds(30));
   EXPECT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) != 0);
   EXPECT_EQ(rows(out / "results.sqlite").size(), 4u);
+  fs::remove_all(dir);
+}
+
+TEST(TournamentE2E, HungAndFailingGamesAreRecordedAndTheTournamentGoesOn) {
+  const fs::path dir = fs::temp_directory_path() / ("gliders-tour-e2e-fail-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  // Full-length halves with a 1 s timeout: every game is killed as hung.
+  const fs::path hung = dir / "hung";
+  const pid_t p1 = start({GLIDERS_BIN, "tournament", "--left", "base", "--right", "base", "--games", "2", "--jobs",
+                          "2", "--out", hung.string(), "--json", "--game-timeout", "1", "server::half_time=300"},
+                         dir / "hung.json");
+  int st = wait_bounded(p1, std::chrono::seconds(60));
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << "status " << st;
+  std::vector<Row> r = rows(hung / "results.sqlite");
+  ASSERT_EQ(r.size(), 2u);
+  for (const Row& row : r) {
+    EXPECT_EQ(row.status, "failed");
+    EXPECT_NE(row.reason.find("timeout"), std::string::npos) << row.reason;
+  }
+  std::ifstream in(dir / "hung.json");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  const auto j = nlohmann::json::parse(ss.str(), nullptr, false);
+  ASSERT_FALSE(j.is_discarded()) << ss.str();
+  EXPECT_EQ(j.at("games").get<int>(), 0);
+  EXPECT_EQ(j.at("failed").get<int>(), 2);
+
+  // A worker that exits with an error (a bad server option value) is recorded failed with its message.
+  const fs::path bad = dir / "bad";
+  const pid_t p2 = start({GLIDERS_BIN, "tournament", "--left", "base", "--right", "base", "--games", "1", "--jobs",
+                          "1", "--out", bad.string(), "--json", "server::half_time=not_a_number"},
+                         dir / "bad.json");
+  st = wait_bounded(p2, std::chrono::seconds(60));
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << "status " << st;
+  r = rows(bad / "results.sqlite");
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].status, "failed");
+  EXPECT_NE(r[0].reason.find("half_time"), std::string::npos) << r[0].reason;
   fs::remove_all(dir);
 }
