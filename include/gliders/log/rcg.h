@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "gliders/core/player_state.h"
 #include "gliders/core/error.h"
 
 namespace gliders::log {
@@ -35,30 +36,7 @@ enum class Format : std::uint8_t {
 std::string_view format_name(Format f);
 
 /// Player state bits (rcg STATE, spec Appendix C).
-namespace state {
-inline constexpr std::uint32_t kDisable = 0x0;
-inline constexpr std::uint32_t kStand = 0x1;
-inline constexpr std::uint32_t kKick = 0x2;
-inline constexpr std::uint32_t kKickFault = 0x4;
-inline constexpr std::uint32_t kGoalie = 0x8;
-inline constexpr std::uint32_t kCatch = 0x10;
-inline constexpr std::uint32_t kCatchFault = 0x20;
-inline constexpr std::uint32_t kBallToPlayer = 0x40;
-inline constexpr std::uint32_t kPlayerToBall = 0x80;
-inline constexpr std::uint32_t kDiscard = 0x100;
-inline constexpr std::uint32_t kLost = 0x200;
-inline constexpr std::uint32_t kBallCollide = 0x400;
-inline constexpr std::uint32_t kPlayerCollide = 0x800;
-inline constexpr std::uint32_t kTackle = 0x1000;
-inline constexpr std::uint32_t kTackleFault = 0x2000;
-inline constexpr std::uint32_t kBackPass = 0x4000;
-inline constexpr std::uint32_t kFreeKickFault = 0x8000;
-inline constexpr std::uint32_t kPostCollide = 0x10000;
-inline constexpr std::uint32_t kFoulCharged = 0x20000;
-inline constexpr std::uint32_t kYellowCard = 0x40000;
-inline constexpr std::uint32_t kRedCard = 0x80000;
-inline constexpr std::uint32_t kIllegalDefense = 0x100000;
-}  // namespace state
+namespace state = ::gliders::state;  // kStand, kGoalie, ... (core/player_state.h)
 
 /// Play modes with their numeric ids (spec §7.1). 0 = unknown / none.
 std::string_view playmode_name(int id);          ///< "" for ids out of range

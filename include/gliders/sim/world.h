@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "gliders/core/params.h"
+#include "gliders/core/player_state.h"
 #include "gliders/core/player_type.h"
 #include "gliders/core/rng.h"
 #include "gliders/core/vec2.h"
@@ -62,30 +63,7 @@ bool is_kick_forbidden_mode(PlayMode m);
 bool is_penalty_mode(PlayMode m);  ///< penalty_* (ids 40..49, and 19/20)
 
 /// Player state bits (rcg STATE, spec Appendix C).
-namespace state {
-inline constexpr std::uint32_t kDisable = 0x0;
-inline constexpr std::uint32_t kStand = 0x1;
-inline constexpr std::uint32_t kKick = 0x2;
-inline constexpr std::uint32_t kKickFault = 0x4;
-inline constexpr std::uint32_t kGoalie = 0x8;
-inline constexpr std::uint32_t kCatch = 0x10;
-inline constexpr std::uint32_t kCatchFault = 0x20;
-inline constexpr std::uint32_t kBallToPlayer = 0x40;
-inline constexpr std::uint32_t kPlayerToBall = 0x80;
-inline constexpr std::uint32_t kDiscard = 0x100;
-inline constexpr std::uint32_t kLost = 0x200;
-inline constexpr std::uint32_t kBallCollide = 0x400;
-inline constexpr std::uint32_t kPlayerCollide = 0x800;
-inline constexpr std::uint32_t kTackle = 0x1000;
-inline constexpr std::uint32_t kTackleFault = 0x2000;
-inline constexpr std::uint32_t kBackPass = 0x4000;
-inline constexpr std::uint32_t kFreeKickFault = 0x8000;
-inline constexpr std::uint32_t kPostCollide = 0x10000;
-inline constexpr std::uint32_t kFoulCharged = 0x20000;
-inline constexpr std::uint32_t kYellowCard = 0x40000;
-inline constexpr std::uint32_t kRedCard = 0x80000;
-inline constexpr std::uint32_t kIllegalDefense = 0x100000;
-}  // namespace state
+namespace state = ::gliders::state;
 
 struct Ball {
   Vec2 pos;

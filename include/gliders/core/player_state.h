@@ -1,0 +1,33 @@
+#pragma once
+// Player state bits, as rcssserver writes them in the rcg STATE field and monitors show them
+// (spec Appendix C). Shared by the simulator, which sets them, and the log code, which reads them.
+#include <cstdint>
+
+namespace gliders {
+
+namespace state {
+inline constexpr std::uint32_t kDisable = 0x0;
+inline constexpr std::uint32_t kStand = 0x1;
+inline constexpr std::uint32_t kKick = 0x2;
+inline constexpr std::uint32_t kKickFault = 0x4;
+inline constexpr std::uint32_t kGoalie = 0x8;
+inline constexpr std::uint32_t kCatch = 0x10;
+inline constexpr std::uint32_t kCatchFault = 0x20;
+inline constexpr std::uint32_t kBallToPlayer = 0x40;
+inline constexpr std::uint32_t kPlayerToBall = 0x80;
+inline constexpr std::uint32_t kDiscard = 0x100;
+inline constexpr std::uint32_t kLost = 0x200;
+inline constexpr std::uint32_t kBallCollide = 0x400;
+inline constexpr std::uint32_t kPlayerCollide = 0x800;
+inline constexpr std::uint32_t kTackle = 0x1000;
+inline constexpr std::uint32_t kTackleFault = 0x2000;
+inline constexpr std::uint32_t kBackPass = 0x4000;
+inline constexpr std::uint32_t kFreeKickFault = 0x8000;
+inline constexpr std::uint32_t kPostCollide = 0x10000;
+inline constexpr std::uint32_t kFoulCharged = 0x20000;
+inline constexpr std::uint32_t kYellowCard = 0x40000;
+inline constexpr std::uint32_t kRedCard = 0x80000;
+inline constexpr std::uint32_t kIllegalDefense = 0x100000;
+}  // namespace state
+
+}  // namespace gliders
