@@ -13,7 +13,7 @@ foreach(test_file ${agent_test_files})
   if(TARGET gliders_server)
     target_link_libraries(agent_${name} PRIVATE gliders_server)
   endif()
-  target_compile_definitions(agent_${name} PRIVATE GLIDERS_FIXTURES="${GLIDERS_FIXTURES}")
+  target_compile_definitions(agent_${name} PRIVATE GLIDERS_FIXTURES="${GLIDERS_FIXTURES}" GLIDERS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
   if(name MATCHES "udp")
     # asio's own headers trip -Wnull-dereference under -O3 (not our code).
     set_source_files_properties(${test_file} PROPERTIES COMPILE_OPTIONS "-Wno-null-dereference")

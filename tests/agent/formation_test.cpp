@@ -6,12 +6,8 @@
 
 #include "gliders/agent/formation.h"
 
-// The repository root, from this file's path (CMake compiles it by absolute path).
-static std::string source_dir() {
-  std::string f = __FILE__;
-  for (int i = 0; i < 3; ++i) f = f.substr(0, f.find_last_of('/'));
-  return f;
-}
+// The repository root, given by CMake (__FILE__ may be relative, e.g. under ccache's base_dir).
+static std::string source_dir() { return GLIDERS_SOURCE_DIR; }
 
 namespace gliders::agent {
 namespace {
