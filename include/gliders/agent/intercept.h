@@ -22,7 +22,8 @@ int player_reach_steps(const PlayerType& t, const ServerParams& sp, Vec2 pos, Ve
 /// when even this bound cannot change their answer.
 inline int reach_steps_lower_bound(const PlayerType& t, Vec2 pos, Vec2 vel, Vec2 target, double control) {
   const double reach = pos.dist(target) - control - vel.r() / (1.0 - t.player_decay);
-  return reach <= 0.0 ? 0 : static_cast<int>(std::ceil(reach / t.player_speed_max - 1e-6));
+  if (!(reach > 0.0)) return 0;  // also for NaN input: never cast a NaN to int
+  return static_cast<int>(std::ceil(reach / t.player_speed_max - 1e-6));
 }
 
 struct InterceptEntry {
