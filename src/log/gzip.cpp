@@ -63,6 +63,20 @@ std::string gzip(std::string_view data, int level) {
   return out;
 }
 
+std::string_view plain_text(std::string_view bytes, std::string_view where, std::string& storage,
+                            std::optional<Error>& error) {
+  if (!is_gzip(bytes)) return bytes;
+  std::string partial;
+  auto r = gunzip(bytes, where, &partial);
+  if (r) {
+    storage = std::move(*r);
+  } else {
+    error = r.error();
+    storage = std::move(partial);
+  }
+  return storage;
+}
+
 }  // namespace gliders::log::detail
 
 namespace gliders::log {

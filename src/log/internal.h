@@ -7,6 +7,8 @@
 #include "gliders/core/error.h"
 #include "gliders/log/rcg.h"
 
+#include <optional>
+
 #include "gliders/log/rcg_writer.h"
 
 namespace gliders::log::detail {
@@ -19,6 +21,10 @@ inline bool is_gzip(std::string_view bytes) {
 /// Inflates one or more concatenated gzip members. A truncated or corrupt stream gives an Error
 /// whose offset is the compressed byte offset; `partial` then holds what was inflated.
 Result<std::string> gunzip(std::string_view bytes, std::string_view where, std::string* partial = nullptr);
+/// `bytes` as plain text: inflated into `storage` when it is gzip. A truncated or corrupt stream
+/// keeps what was inflated and sets `error` (the format reader then stops at the cut record).
+std::string_view plain_text(std::string_view bytes, std::string_view where, std::string& storage,
+                            std::optional<Error>& error);
 /// gzip (RFC 1952) of `data` at `level` (0-9), no file name, mtime 0 (like gzip -n).
 std::string gzip(std::string_view data, int level = 9);
 

@@ -107,19 +107,7 @@ std::optional<Format> detect_format(std::string_view d) {
 ReadOutcome read_rcg_partial(std::string_view bytes, std::string_view where) {
   ReadOutcome out;
   std::string inflated;
-  std::string_view data = bytes;
-  if (detail::is_gzip(bytes)) {
-    std::string partial;
-    auto r = detail::gunzip(bytes, where, &partial);
-    if (r) {
-      inflated = std::move(*r);
-    } else {
-      // Keep what was decompressed; the format reader will stop at the cut record.
-      out.error = r.error();
-      inflated = std::move(partial);
-    }
-    data = inflated;
-  }
+  const std::string_view data = detail::plain_text(bytes, where, inflated, out.error);
   const auto fmt = detect_format(data);
   if (!fmt) {
     if (!out.error) out.error = Error{std::string(where), 0, "unknown game log format (not ULG2-6, v1 binary or JSON)"};

@@ -115,18 +115,7 @@ std::vector<RclStep> Rcl::steps() const {
 RclReadOutcome read_rcl_partial(std::string_view bytes, std::string_view where) {
   RclReadOutcome out;
   std::string inflated;
-  std::string_view data = bytes;
-  if (detail::is_gzip(bytes)) {
-    std::string partial;
-    auto r = detail::gunzip(bytes, where, &partial);
-    if (r) {
-      inflated = std::move(*r);
-    } else {
-      out.error = r.error();
-      inflated = std::move(partial);
-    }
-    data = inflated;
-  }
+  const std::string_view data = detail::plain_text(bytes, where, inflated, out.error);
   std::size_t pos = 0;
   while (pos < data.size()) {
     const std::size_t start = pos;
