@@ -18,25 +18,9 @@ set(gliders_fuzz_sanitizers -fsanitize=address,undefined -fno-sanitize-recover=a
 
 # Every library target named gliders_* defined under src/ (found by walking the directory tree,
 # so new modules and sub-libraries are picked up without editing this file).
-function(gliders_fuzz_collect_libraries dir out)
-  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
-  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
-  set(found ${${out}})
-  foreach(t ${targets})
-    get_target_property(type ${t} TYPE)
-    get_target_property(tdir ${t} SOURCE_DIR)
-    string(FIND "${tdir}/" "${CMAKE_SOURCE_DIR}/src/" under_src)
-    if(t MATCHES "^gliders_" AND type MATCHES "^(STATIC|SHARED|OBJECT)_LIBRARY$" AND under_src EQUAL 0)
-      list(APPEND found ${t})
-    endif()
-  endforeach()
-  foreach(d ${subdirs})
-    gliders_fuzz_collect_libraries(${d} found)
-  endforeach()
-  set(${out} ${found} PARENT_SCOPE)
-endfunction()
+include(${CMAKE_SOURCE_DIR}/cmake/GlidersLibraries.cmake)
 set(gliders_fuzz_all_libs)
-gliders_fuzz_collect_libraries(${CMAKE_SOURCE_DIR} gliders_fuzz_all_libs)
+gliders_collect_libraries(${CMAKE_SOURCE_DIR} gliders_fuzz_all_libs)
 # Only the libraries that hold parsers are instrumented and linked, so that the fuzz build
 # compiles a fraction of the project.
 set(GLIDERS_FUZZ_LIBS gliders_core gliders_sim gliders_log gliders_agent CACHE STRING

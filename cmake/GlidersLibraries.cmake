@@ -1,0 +1,20 @@
+# gliders_collect_libraries(DIR OUT): appends to OUT every library target named gliders_*
+# defined under src/ in DIR and its subdirectories, so that the bench and fuzz programs pick up
+# new modules and sub-libraries without editing their CMakeLists.
+function(gliders_collect_libraries dir out)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  set(found ${${out}})
+  foreach(t ${targets})
+    get_target_property(type ${t} TYPE)
+    get_target_property(tdir ${t} SOURCE_DIR)
+    string(FIND "${tdir}/" "${CMAKE_SOURCE_DIR}/src/" under_src)
+    if(t MATCHES "^gliders_" AND type MATCHES "^(STATIC|SHARED|OBJECT)_LIBRARY$" AND under_src EQUAL 0)
+      list(APPEND found ${t})
+    endif()
+  endforeach()
+  foreach(d ${subdirs})
+    gliders_collect_libraries(${d} found)
+  endforeach()
+  set(${out} ${found} PARENT_SCOPE)
+endfunction()
