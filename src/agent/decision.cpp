@@ -58,6 +58,7 @@ std::optional<Act> execute_plan(const Scene& s, const KickPlan& plan) {
 std::unique_ptr<Brain> make_base_brain(BaseConfig cfg) { return std::make_unique<BaseBrain>(std::move(cfg)); }
 
 void BaseBrain::think(const WorldModel& world, CommandSet& out) {
+  trace_.clear();
   const Scene s = scene_from_world(world);
   apply(decide(s), out);
 }

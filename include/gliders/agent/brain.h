@@ -13,6 +13,7 @@
 #include <string>
 #include <string_view>
 
+#include "gliders/agent/decision_trace.h"
 #include "gliders/agent/percept.h"
 #include "gliders/agent/world_model.h"
 
@@ -83,6 +84,8 @@ class Brain {
   virtual void think(const WorldModel& world, CommandSet& out) = 0;
   /// Called once the init reply and the parameters have arrived (unum and side known).
   virtual void on_connect(const WorldModel& world) { (void)world; }
+  /// What the last think() chose and why (debug stream); nullptr when the policy traces nothing.
+  virtual const DecisionTrace* trace() const { return nullptr; }
 };
 
 /// Formats a number as the agent sends it: up to 4 decimals, trailing zeros trimmed, no "-0".

@@ -13,6 +13,7 @@
 //   * goalie: catch, position, free kick after the catch.
 // Candidate generation (skills.h *_candidates), prediction (opponent_margin, intercept_table)
 // and rating (best_*) are separate functions so a search policy can replace the rating.
+#include <cstdint>
 #include <memory>
 
 #include "gliders/agent/brain.h"
@@ -21,9 +22,23 @@
 
 namespace gliders::agent {
 
+/// How the ball holder rates its candidate actions (evaluate.h).
+enum class HolderEvaluation : std::uint8_t {
+  Tropism,  ///< agent2d: by the result state alone (forward, near the opponent goal)
+  Tactics,  ///< Gliders2012: against the desirable state tactics(a) of each action
+};
+
+/// How a player without the ball picks its position.
+enum class OffBallPositioning : std::uint8_t {
+  Formation,        ///< the formation's home position (agent2d)
+  DesirableStates,  ///< home, mobility (open space) and field control (block/mark) candidates
+};
+
 struct BaseConfig {
   FormationSet formations = FormationSet::builtin();
   bool view_control = true;
+  HolderEvaluation holder = HolderEvaluation::Tropism;
+  OffBallPositioning positioning = OffBallPositioning::Formation;
 };
 
 /// What the base policy remembers between cycles.
@@ -46,6 +61,7 @@ class BaseBrain : public Brain {
   /// The decision on a Scene (think() = scene_from_world + decide + apply).
   Act decide(const Scene& s);
   const BaseMemory& memory() const { return mem_; }
+  const DecisionTrace* trace() const override { return &trace_; }
 
  private:
   void remember(const Scene& s);
@@ -57,6 +73,7 @@ class BaseBrain : public Brain {
   void after_decision(const Scene& s, Act& a);
   BaseConfig cfg_;
   BaseMemory mem_;
+  DecisionTrace trace_;  ///< filled by the holder search and the positioning, cleared per think
 };
 
 std::unique_ptr<Brain> make_base_brain(BaseConfig cfg = {});
