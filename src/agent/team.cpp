@@ -2,6 +2,7 @@
 #include <memory>
 
 #include "gliders/agent/coach_agent.h"
+#include "gliders/agent/debug_stream.h"
 #include "gliders/agent/decision.h"
 #include "gliders/agent/player_agent.h"
 #include "gliders/agent/teams.h"
@@ -17,6 +18,7 @@ void register_teams(gliders::server::TeamRegistry& registry) {
     cfg.team = m.team_name;
     cfg.goalie = m.goalie;
     cfg.version = m.version;
+    if (!m.debug_dir.empty()) cfg.on_trace = make_debug_file_sink(m.debug_dir);
     return std::make_unique<PlayerAgent>(cfg, make_base_brain());
   };
   base.make_coach = [](const gliders::server::MemberSpec& m) -> std::unique_ptr<Client> {

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "commands.h"
+#include "gliders/log/decision_log.h"
 #include "gliders/log/rcg.h"
 #include "gliders/log/rcg_writer.h"
 #include "gliders/log/replay.h"
@@ -22,6 +23,7 @@ struct ConvertArgs {
   bool text = false;
   bool stored = false;
   bool stats = false;
+  std::string debug;  ///< decision debug stream to attach (default: the one next to the rcg)
 };
 
 bool ends_with(const std::string& s, const std::string& suffix) {
@@ -31,6 +33,18 @@ bool ends_with(const std::string& s, const std::string& suffix) {
 bool write_all(const std::string& path, const std::string& data) {
   if (path.empty() || path == "-") return std::fwrite(data.data(), 1, data.size(), stdout) == data.size();
   return log::write_file(path, data).has_value();
+}
+
+// The decision debug stream (docs/debug-format.md) becomes replay section 0x41; bad lines are
+// reported and skipped.
+void attach_debug_stream(const ConvertArgs& a, log::Replay& replay) {
+  const std::string source = a.debug.empty() ? log::decision_logs_next_to(a.in) : a.debug;
+  if (source.empty()) return;
+  const log::DecisionLogRead d = log::read_decision_logs(source);
+  for (const Error& e : d.errors) fmt::print(stderr, "warning: {}\n", e.to_string());
+  const std::size_t dropped = log::attach_decisions(replay, d.records);
+  fmt::print(stderr, "debug stream {}: {} decisions attached, {} without a frame, {} errors\n", source,
+             replay.decisions.size(), dropped, d.errors.size());
 }
 
 int run_convert(const ConvertArgs& a) {
@@ -72,7 +86,8 @@ int run_convert(const ConvertArgs& a) {
     if (ends_with(a.out, ".gz")) output = log::gzip_bytes(output);
   } else {
     const auto slash = a.in.find_last_of('/');
-    const log::Replay replay = log::make_replay(g.game, slash == std::string::npos ? a.in : a.in.substr(slash + 1));
+    log::Replay replay = log::make_replay(g.game, slash == std::string::npos ? a.in : a.in.substr(slash + 1));
+    attach_debug_stream(a, replay);
     output = a.text ? log::replay_to_text(replay) : log::encode_replay(replay, {!a.stored, 9});
   }
   const auto t2 = clock::now();
@@ -101,6 +116,9 @@ Run add_convert(CLI::App& app) {
   sub->add_flag("--text", args->text, "write a readable text dump of the replay instead");
   sub->add_flag("--stored", args->stored, "do not gzip the replay body (debugging)");
   sub->add_flag("--stats", args->stats, "print sizes and times to stderr");
+  sub->add_option("--debug", args->debug,
+                  "decision debug stream to attach to the replay (a .jsonl file or a directory of them); "
+                  "default: IN's <stem>.debug/ or <stem>.debug.jsonl when present");
   return [args] { return run_convert(*args); };
 }
 

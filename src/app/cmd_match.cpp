@@ -1,4 +1,4 @@
-// `gliders match --left TEAM --right TEAM [--seed S] [--out DIR] [server::x=y ...]`: one match in
+// `gliders match --left TEAM --right TEAM [--seed S] [--out DIR] [--debug] [server::x=y ...]`: one match in
 // the in-process fast mode (no sockets, no sleeps), logs to DIR, final score on stdout.
 #include <fmt/core.h>
 
@@ -7,6 +7,7 @@
 
 #include "commands.h"
 #include "gliders/core/params.h"
+#include "gliders/log/decision_log.h"
 #include "gliders/server/match.h"
 #include "team_registry.h"
 
@@ -17,6 +18,7 @@ struct MatchArgs {
   std::string left, right, out = ".", date = "20260101000000-";
   std::uint64_t seed = 1;
   bool list = false;
+  bool debug = false;
   std::vector<std::string> options;
 };
 }  // namespace
@@ -34,6 +36,9 @@ Run add_match(CLI::App& app) {
   sub->add_option("--out", args->out, "directory for the rcg and rcl")->capture_default_str();
   sub->add_option("--date", args->date, "date prefix of the log names (YYYYmmddHHMMSS-)")->capture_default_str();
   sub->add_flag("--list", args->list, "list the registered teams");
+  sub->add_flag("--debug", args->debug,
+                "write the players' decision debug stream (docs/debug-format.md) into <rcg name>.debug/, "
+                "which `gliders convert` and `gliders view` attach to the replay");
   sub->add_option("options", args->options, "server::NAME=VALUE / player::NAME=VALUE options");
   return [args]() -> int {
     const server::TeamRegistry reg = build_team_registry();
@@ -54,6 +59,9 @@ Run add_match(CLI::App& app) {
       return 2;
     }
     for (const auto& m : *w) fmt::print(stderr, "warning: {}\n", m);
+    // The log's name (with the score) is known only at the end: the stream goes to a fixed
+    // directory first and is moved next to the rcg afterwards.
+    if (args->debug) cfg.debug_dir = cfg.sp.game_log_dir + "/" + args->date + "debug-in-progress";
     auto r = server::run_team_match(cfg, reg, args->left, args->right);
     if (!r) {
       fmt::print(stderr, "gliders match: {}\n", r.error().to_string());
@@ -62,6 +70,14 @@ Run add_match(CLI::App& app) {
     fmt::print("{} {} - {} {}\n", r->team_l, r->score_l, r->score_r, r->team_r);
     if (!r->logs.rcg.empty()) fmt::print("rcg: {}\n", r->logs.rcg);
     if (!r->logs.rcl.empty()) fmt::print("rcl: {}\n", r->logs.rcl);
+    if (args->debug && !r->logs.rcg.empty()) {
+      auto moved = log::move_decision_dir(cfg.debug_dir, r->logs.rcg);
+      if (!moved) {
+        fmt::print(stderr, "gliders match: debug stream: {}\n", moved.error().to_string());
+        return 1;
+      }
+      fmt::print("debug: {}\n", *moved);
+    }
     return 0;
   };
 }

@@ -1,5 +1,5 @@
 // `gliders player --team NAME [--host H] [--port P] [--goalie] [--version V] [--policy base]
-//  [--reconnect UNUM]`: one player over UDP against an rcssserver-protocol server.
+//  [--reconnect UNUM] [--debug DIR]`: one player over UDP against an rcssserver-protocol server.
 #include <fmt/core.h>
 
 #include <atomic>
@@ -8,6 +8,7 @@
 #include <string>
 
 #include "commands.h"
+#include "gliders/agent/debug_stream.h"
 #include "gliders/agent/decision.h"
 #include "gliders/agent/player_agent.h"
 #include "gliders/agent/udp_runner.h"
@@ -23,6 +24,8 @@ struct PlayerArgs {
   int port = 6000, reconnect = 0;
   bool goalie = false;
   double version = 19.0;
+  std::string debug_dir;
+  bool debug_think_time = false;
 };
 }  // namespace
 
@@ -38,12 +41,17 @@ Run add_player(CLI::App& app) {
   sub->add_option("--policy", a->policy, "decision policy")->capture_default_str()
       ->check(CLI::IsMember({std::string("base")}));
   sub->add_option("--reconnect", a->reconnect, "reconnect as this uniform number instead of init");
+  sub->add_option("--debug", a->debug_dir,
+                  "write the decision debug stream (docs/debug-format.md) to DIR/<team>-<side>-<unum>.jsonl");
+  sub->add_flag("--debug-think-time", a->debug_think_time, "add the wall-clock think time to each debug line");
   return [a]() -> int {
     agent::PlayerConfig cfg;
     cfg.team = a->team;
     cfg.goalie = a->goalie;
     cfg.version = a->version;
     cfg.reconnect_unum = a->reconnect;
+    if (!a->debug_dir.empty())
+      cfg.on_trace = agent::make_debug_file_sink(a->debug_dir, {.think_time = a->debug_think_time});
     agent::PlayerAgent player(cfg, agent::make_base_brain());
     std::signal(SIGINT, player_on_signal);
     std::signal(SIGTERM, player_on_signal);

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "gliders/log/decision_log.h"
 #include "internal.h"
 
 namespace gliders::log {
@@ -17,7 +18,7 @@ using json = nlohmann::ordered_json;
 enum Tag : std::uint8_t {
   kCycles = 0x01, kPlayModes = 0x02, kScores = 0x03, kMessages = 0x04,
   kX = 0x10, kY = 0x11, kBody = 0x12, kNeck = 0x13, kStamina = 0x14, kState = 0x15, kType = 0x16,
-  kView = 0x17, kPoint = 0x18, kFocus = 0x19, kDebug = 0x40,
+  kView = 0x17, kPoint = 0x18, kFocus = 0x19, kDebug = 0x40, kDecisions = 0x41,
 };
 constexpr std::uint8_t kNoObject = 255;
 constexpr char kMagic[4] = {'G', 'L', 'R', 'P'};
@@ -247,6 +248,61 @@ Replay make_replay(const Game& game, std::string_view source_name) {
   return r;
 }
 
+// ---- section 0x41: traced decisions (§5.1) ----
+// Kind, tactic and role names go into one table at the start of the payload; records refer
+// to them by index (a full match repeats a handful of names ~10^5 times).
+struct NameTable {
+  std::vector<std::string> names;
+  std::uint32_t index(const std::string& n) {
+    for (std::size_t i = 0; i < names.size(); ++i)
+      if (names[i] == n) return static_cast<std::uint32_t>(i);
+    names.push_back(n);
+    return static_cast<std::uint32_t>(names.size() - 1);
+  }
+};
+
+void put_decision_state(Out& o, NameTable& t, const ReplayDecisionState& s) {
+  o.uv(t.index(s.tactic));
+  o.sv(s.x);
+  o.sv(s.y);
+  o.sv(s.value);
+}
+
+void put_decision_candidate(Out& o, NameTable& t, const ReplayDecisionCandidate& c) {
+  o.uv(t.index(c.kind));
+  o.sv(c.x);
+  o.sv(c.y);
+  o.sv(c.rating);
+  o.uv(c.receiver);
+  o.uv(c.depth);
+  put_decision_state(o, t, c.state);
+}
+
+Out decisions_payload(const std::vector<ReplayDecision>& decisions) {
+  NameTable names;
+  Out recs;
+  std::uint32_t last = 0;
+  for (const ReplayDecision& d : decisions) {
+    recs.uv(d.frame - last);
+    last = d.frame;
+    recs.u8(d.object);
+    recs.uv(names.index(d.role));
+    recs.uv(d.nodes);
+    put_decision_candidate(recs, names, d.chosen);
+    recs.uv(d.top.size());
+    for (const auto& c : d.top) put_decision_candidate(recs, names, c);
+    recs.uv(d.states.size());
+    for (const auto& st : d.states) put_decision_state(recs, names, st);
+  }
+  Out o;
+  o.uv(names.names.size());
+  for (const auto& n : names.names) o.str(n);
+  o.uv(decisions.size());
+  o.b += recs.b;
+  return o;
+}
+
+
 std::string encode_replay(const Replay& r, const EncodeOptions& opt) {
   const std::size_t n = r.frames.size();
   const auto& F = r.frames;
@@ -370,6 +426,7 @@ std::string encode_replay(const Replay& r, const EncodeOptions& opt) {
     }
     section(body, kDebug, kNoObject, o);
   }
+  if (!r.decisions.empty()) section(body, kDecisions, kNoObject, decisions_payload(r.decisions));
   std::string out(kMagic, 4);
   out.push_back(static_cast<char>(kReplayVersion));
   out.push_back(opt.compress ? 1 : 0);
@@ -377,6 +434,64 @@ std::string encode_replay(const Replay& r, const EncodeOptions& opt) {
   out.push_back(0);
   out += opt.compress ? detail::gzip(body.b, opt.level) : body.b;
   return out;
+}
+
+// Reads section 0x41 (§5.1); false when it is truncated or refers to a name it does not have.
+bool read_decisions(In& s, std::vector<ReplayDecision>& out) {
+  std::vector<std::string> names;
+  const std::uint32_t nn = s.uv();
+  if (s.bad || nn > s.d.size()) return false;
+  for (std::uint32_t i = 0; i < nn && !s.bad; ++i) names.push_back(s.str());
+  const auto name = [&]() -> std::string {
+    const std::uint32_t k = s.uv();
+    if (k >= names.size()) {
+      s.bad = true;
+      return {};
+    }
+    return names[k];
+  };
+  const auto state = [&]() {
+    ReplayDecisionState st;
+    st.tactic = name();
+    st.x = s.sv();
+    st.y = s.sv();
+    st.value = s.sv();
+    return st;
+  };
+  const auto candidate = [&]() {
+    ReplayDecisionCandidate c;
+    c.kind = name();
+    c.x = s.sv();
+    c.y = s.sv();
+    c.rating = s.sv();
+    c.receiver = s.uv();
+    c.depth = s.uv();
+    c.state = state();
+    return c;
+  };
+  // Each entry takes at least one byte, so a count beyond the bytes left is corrupt.
+  const auto count = [&]() {
+    const std::uint32_t c = s.uv();
+    if (c > s.d.size() - std::min(s.p, s.d.size())) s.bad = true;
+    return s.bad ? 0u : c;
+  };
+  const std::uint32_t n = count();
+  std::uint32_t frame = 0;
+  for (std::uint32_t m = 0; m < n && !s.bad; ++m) {
+    ReplayDecision d;
+    frame += s.uv();
+    d.frame = frame;
+    d.object = static_cast<std::uint8_t>(s.u8());
+    d.role = name();
+    d.nodes = s.uv();
+    d.chosen = candidate();
+    const std::uint32_t nt = count();
+    for (std::uint32_t i = 0; i < nt && !s.bad; ++i) d.top.push_back(candidate());
+    const std::uint32_t ns = count();
+    for (std::uint32_t i = 0; i < ns && !s.bad; ++i) d.states.push_back(state());
+    if (!s.bad) out.push_back(std::move(d));
+  }
+  return !s.bad;
 }
 
 Result<Replay> decode_replay(std::string_view bytes) {
@@ -575,6 +690,9 @@ Result<Replay> decode_replay(std::string_view bytes) {
         if (s.bad) return bad("truncated");
         break;
       }
+      case kDecisions:
+        if (!read_decisions(s, r.decisions)) return bad("truncated or bad name index");
+        break;
       default: break;  // unknown section: skipped (extension mechanism)
     }
   }
@@ -610,15 +728,31 @@ std::string replay_to_text(const Replay& r) {
     if (!d.text.empty()) s += fmt::format(" \"{}\"", d.text);
     s += '\n';
   }
+  for (const ReplayDecision& d : r.decisions) {
+    s += fmt::format("decision frame {} obj {} {} nodes {} chosen {} {:.2f} {:.2f} r{:.3f} {}", d.frame, d.object,
+                     d.role, d.nodes, d.chosen.kind, d.chosen.x / 100.0, d.chosen.y / 100.0, d.chosen.rating / 1000.0,
+                     d.chosen.state.tactic);
+    for (const auto& c : d.top) s += fmt::format(" | {} {:.2f} {:.2f} r{:.3f}", c.kind, c.x / 100.0, c.y / 100.0, c.rating / 1000.0);
+    for (const auto& st : d.states) s += fmt::format(" | state {} {:.2f} {:.2f}", st.tactic, st.x / 100.0, st.y / 100.0);
+    s += '\n';
+  }
   return s;
 }
 
-Result<void> convert_rcg_to_replay(const std::string& in, const std::string& out) {
+Result<void> convert_rcg_to_replay(const std::string& in, const std::string& out, const std::string& decisions,
+                                   std::vector<Error>* warnings) {
   auto g = read_rcg(in);
   if (!g) return tl::unexpected(g.error());
   const auto slash = in.find_last_of('/');
   const std::string name = slash == std::string::npos ? in : in.substr(slash + 1);
-  return detail::write_file(out, encode_replay(make_replay(*g, name)));
+  Replay replay = make_replay(*g, name);
+  const std::string source = decisions.empty() ? decision_logs_next_to(in) : decisions;
+  if (!source.empty()) {
+    DecisionLogRead d = read_decision_logs(source);
+    attach_decisions(replay, d.records);
+    if (warnings) warnings->insert(warnings->end(), d.errors.begin(), d.errors.end());
+  }
+  return detail::write_file(out, encode_replay(replay));
 }
 
 }  // namespace gliders::log

@@ -98,7 +98,8 @@ Result<MatchResult> run_match(const MatchConfig& config, std::vector<std::unique
 }
 
 Result<std::vector<std::unique_ptr<Client>>> make_team(const TeamEntry& team, const std::string& team_name, bool left,
-                                                       std::uint64_t match_seed, double version) {
+                                                       std::uint64_t match_seed, double version,
+                                                       const std::string& debug_dir) {
   std::vector<std::unique_ptr<Client>> out;
   if (!team.make_player) return tl::unexpected(Error{"team " + team.name, 0, "no player factory"});
   for (int unum = 1; unum <= 11; ++unum) {
@@ -109,6 +110,7 @@ Result<std::vector<std::unique_ptr<Client>>> make_team(const TeamEntry& team, co
     m.seed = mix64(match_seed ^ mix64((left ? 0x100u : 0x200u) + static_cast<unsigned>(unum)));
     m.version = version;
     m.left = left;
+    m.debug_dir = debug_dir;
     auto c = team.make_player(m);
     if (!c) return tl::unexpected(Error{"team " + team.name, 0, fmt::format("factory gave no player {}", unum)});
     out.push_back(std::move(c));
@@ -132,9 +134,9 @@ Result<MatchResult> run_team_match(const MatchConfig& config, const TeamRegistry
   if (!l) return tl::unexpected(Error{"match", 0, "unknown team '" + left + "'"});
   if (!r) return tl::unexpected(Error{"match", 0, "unknown team '" + right + "'"});
   const std::string name_r = left == right ? right + "_2" : right;
-  auto lc = make_team(*l, left, true, config.seed);
+  auto lc = make_team(*l, left, true, config.seed, 19.0, config.debug_dir);
   if (!lc) return tl::unexpected(lc.error());
-  auto rc = make_team(*r, name_r, false, config.seed);
+  auto rc = make_team(*r, name_r, false, config.seed, 19.0, config.debug_dir);
   if (!rc) return tl::unexpected(rc.error());
   // Players of both teams first (left first, so it gets the left side), then the coaches
   // (an online coach needs its team to exist).

@@ -260,6 +260,11 @@ export class App {
     c.dataset.ballY = b.y.toFixed(2);
     c.dataset.scale = this.camera.scale.toFixed(5);
     c.dataset.playing = playing ? '1' : '0';
+    // The decision overlay (overlay.js): how many traced decisions are drawn, and the first text.
+    const items = this.renderer.overlayItems || [];
+    c.dataset.decisions = String(items.filter((it) => it.type === 'arrow').length);
+    const firstText = items.find((it) => it.type === 'text');
+    c.dataset.decisionText = firstText ? firstText.text : '';
     if (c.dataset.ready !== '1') {
       c.dataset.ready = '1';
       if (this.firstFrameMs === null) this.firstFrameMs = this.env.now();

@@ -7,7 +7,7 @@ export const VERSION = 1;
 const TAG = Object.freeze({
   CYCLES: 0x01, PLAYMODES: 0x02, SCORES: 0x03, MESSAGES: 0x04,
   X: 0x10, Y: 0x11, BODY: 0x12, NECK: 0x13, STAMINA: 0x14, STATE: 0x15, TYPE: 0x16,
-  VIEW: 0x17, POINT: 0x18, FOCUS: 0x19, DEBUG: 0x40,
+  VIEW: 0x17, POINT: 0x18, FOCUS: 0x19, DEBUG: 0x40, DECISIONS: 0x41,
 });
 
 /// Play-mode names by id (spec §7.1), used when the header has no `playmodes`.
@@ -193,6 +193,48 @@ function readDebug(r) {
   return out;
 }
 
+/// Section 0x41 (docs/replay-format.md §5.1): traced decisions, metres and plain ratings.
+export function readDecisions(r) {
+  const names = [];
+  const count = (what) => {
+    const c = r.uv();
+    if (c > r.left) throw new ReplayError(`${r.what}: ${what} count ${c} larger than the section`, r.p);
+    return c;
+  };
+  const nn = count('name');
+  for (let i = 0; i < nn; ++i) names.push(r.string());
+  const name = () => {
+    const k = r.uv();
+    if (k >= names.length) throw new ReplayError(`${r.what}: name index ${k} outside the table`, r.p);
+    return names[k];
+  };
+  const state = () => ({ tactic: name(), x: r.sv() / 100, y: r.sv() / 100, value: r.sv() / 1000 });
+  const candidate = () => {
+    const c = { kind: name(), x: r.sv() / 100, y: r.sv() / 100, rating: r.sv() / 1000 };
+    c.receiver = r.uv();
+    c.depth = r.uv();
+    c.state = state();
+    return c;
+  };
+  const out = [];
+  const n = count('record');
+  let frame = 0;
+  for (let k = 0; k < n; ++k) {
+    frame += r.uv();
+    const object = r.u8();
+    const d = { frame, object, side: object <= 11 ? 'l' : 'r', unum: object <= 11 ? object : object - 11 };
+    d.role = name();
+    d.nodes = r.uv();
+    d.chosen = candidate();
+    d.top = [];
+    for (let i = count('top'); i > 0; --i) d.top.push(candidate());
+    d.states = [];
+    for (let i = count('state'); i > 0; --i) d.states.push(state());
+    out.push(d);
+  }
+  return out;
+}
+
 /// Decodes the (decompressed) body into the replay model of model.js.
 export function decodeBody(body) {
   const top = new Reader(body, 0, body.length, 'header');
@@ -215,6 +257,7 @@ export function decodeBody(body) {
   let scores = [];
   let messages = [];
   let debug = [];
+  let decisions = [];
 
   while (top.left > 0) {
     const start = top.p;
@@ -268,6 +311,7 @@ export function decodeBody(body) {
       }), n, null); break;
       case TAG.FOCUS: obj[object].focus = expand(readChangeList(r, n, (rr) => rr.uv()), n, 0, Int32Array); break;
       case TAG.DEBUG: debug = readDebug(r); break;
+      case TAG.DECISIONS: decisions = readDecisions(r); break;
       default: break; // unknown section: skipped (§6)
     }
   }
@@ -290,6 +334,11 @@ export function decodeBody(body) {
   const ball = obj[0];
   const bx = ball.x || zeros;
   const by = ball.y || zeros;
+  const decisionsByFrame = new Map();
+  for (const d of decisions) {
+    if (!decisionsByFrame.has(d.frame)) decisionsByFrame.set(d.frame, []);
+    decisionsByFrame.get(d.frame).push(d);
+  }
   const debugByFrame = new Map();
   for (const rec of debug) {
     if (!debugByFrame.has(rec.frame)) debugByFrame.set(rec.frame, []);
@@ -326,6 +375,8 @@ export function decodeBody(body) {
     });
     const dbg = debugByFrame.get(i);
     if (dbg) frame.decision = dbg;
+    const dec = decisionsByFrame.get(i);
+    if (dec) frame.decisions = dec;
     frames[i] = frame;
   }
   const playerTypes = [];
@@ -338,5 +389,6 @@ export function decodeBody(body) {
     playerTypes,
     messages,
     frames,
+    hasDecisions: decisions.length > 0,
   };
 }

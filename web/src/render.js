@@ -2,6 +2,7 @@
 // decision overlay). It keeps no playback state of its own; the camera is passed in.
 import { FIELD, HALF_LENGTH, HALF_WIDTH, rad } from './field.js';
 import { STATE, offsideLines } from './model.js';
+import { decisionOverlay } from './overlay.js';
 
 export const COLORS = Object.freeze({
   outer: '#2f7a2f',
@@ -84,6 +85,8 @@ export class Renderer {
     for (const p of state.players) if (p.state) this.drawPointing(ctx, cam, p, state);
     for (const p of state.players) if (p.state) this.drawPlayer(ctx, cam, p, model);
     if (this.options.decision && state.decision) this.drawDecision(ctx, cam, state.decision, state);
+    this.overlayItems = this.options.decision && state.decisions ? decisionOverlay(state, { selected: this.selected }) : [];
+    if (this.overlayItems.length) this.drawOverlayItems(ctx, cam, this.overlayItems, state);
     this.drawBall(ctx, cam, state.ball, model.params);
   }
 
@@ -437,6 +440,65 @@ export class Renderer {
       lines.forEach((d, k) => label(d.text, c.x + 12, c.y - 14 - 16 * k, d.color || COLORS.decision));
     }
     boxLines.forEach((d, k) => label(d.text, 10, 16 + 17 * k, d.color || COLORS.decision));
+    ctx.restore();
+  }
+
+  /// Traced decisions (replay section 0x41): the items of overlay.js. Arrows and candidate
+  /// lines from the player, markers at desirable states, one text line per detailed record.
+  drawOverlayItems(ctx, cam, items, state) {
+    ctx.save();
+    ctx.font = '10px system-ui, sans-serif';
+    ctx.textBaseline = 'middle';
+    ctx.textAlign = 'left';
+    const texts = [];
+    for (const it of items) {
+      ctx.strokeStyle = it.color;
+      ctx.fillStyle = it.color;
+      ctx.lineWidth = it.width || 1;
+      if (it.type === 'line' || it.type === 'arrow') {
+        const a = cam.toScreen(it.x1, it.y1);
+        const b = cam.toScreen(it.x2, it.y2);
+        ctx.globalAlpha = it.type === 'line' ? 0.8 : 1;
+        ctx.beginPath();
+        ctx.moveTo(a.x, a.y);
+        ctx.lineTo(b.x, b.y);
+        ctx.stroke();
+        if (it.type === 'arrow') {
+          const ang = Math.atan2(b.y - a.y, b.x - a.x);
+          ctx.beginPath();
+          ctx.moveTo(b.x, b.y);
+          ctx.lineTo(b.x - 8 * Math.cos(ang - 0.45), b.y - 8 * Math.sin(ang - 0.45));
+          ctx.lineTo(b.x - 8 * Math.cos(ang + 0.45), b.y - 8 * Math.sin(ang + 0.45));
+          ctx.closePath();
+          ctx.fill();
+        } else if (it.label) {
+          ctx.fillText(it.label, b.x + 3, b.y - 6);
+        }
+        ctx.globalAlpha = 1;
+      } else if (it.type === 'marker' || it.type === 'offer') {
+        const c = cam.toScreen(it.x, it.y);
+        const r = it.type === 'marker' ? 5 : 3.5;
+        ctx.beginPath();
+        ctx.moveTo(c.x, c.y - r); ctx.lineTo(c.x + r, c.y); ctx.lineTo(c.x, c.y + r); ctx.lineTo(c.x - r, c.y);
+        ctx.closePath();
+        if (it.type === 'marker') ctx.fill();
+        else ctx.stroke();
+        if (it.label) ctx.fillText(it.label, c.x + r + 2, c.y);
+      } else if (it.type === 'text') {
+        texts.push(it);
+      }
+    }
+    // Detailed records' summaries: in the top-right corner, one line each.
+    ctx.font = '11px system-ui, sans-serif';
+    texts.forEach((it, k) => {
+      const w = ctx.measureText(it.text).width;
+      const x = cam.width - w - 14;
+      const y = 16 + 17 * k;
+      ctx.fillStyle = 'rgba(0,0,0,0.62)';
+      ctx.fillRect(x - 3, y - 8, w + 6, 16);
+      ctx.fillStyle = it.color;
+      ctx.fillText(it.text, x, y);
+    });
     ctx.restore();
   }
 

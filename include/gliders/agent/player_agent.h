@@ -9,6 +9,7 @@
 //    anyway once `rt_deadline_ms` have passed since the sense_body.
 // It finishes after time_over (saying bye), after a fatal init error, or after (bye).
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -26,6 +27,9 @@ struct PlayerConfig {
   int reconnect_unum = 0;      ///< > 0: send (reconnect TEAM UNUM) instead of init
   int rt_deadline_ms = 40;     ///< real-time: decide at the latest this long after sense_body
   bool default_say = true;     ///< say the ball / own position when the brain says nothing
+  /// Debug stream (agent/debug_stream.h): called after each think() whose trace is of the
+  /// current cycle. Empty = off, no cost.
+  std::function<void(const DecisionTrace&, const WorldModel&)> on_trace;
 };
 
 struct AgentStats {

@@ -59,11 +59,39 @@ struct DebugRecord {
   bool operator==(const DebugRecord&) const = default;
 };
 
+/// One traced decision of one player (section 0x41, docs/replay-format.md §5.1), quantised:
+/// coordinates in cm (field frame), ratings and values in thousandths.
+struct ReplayDecisionState {
+  std::string tactic;
+  std::int32_t x = 0, y = 0;
+  std::int32_t value = 0;
+  bool operator==(const ReplayDecisionState&) const = default;
+};
+struct ReplayDecisionCandidate {
+  std::string kind;
+  std::int32_t x = 0, y = 0;
+  std::int32_t rating = 0;
+  std::uint32_t receiver = 0, depth = 1;
+  ReplayDecisionState state;
+  bool operator==(const ReplayDecisionCandidate&) const = default;
+};
+struct ReplayDecision {
+  std::uint32_t frame = 0;
+  std::uint8_t object = 1;  ///< player 1..22
+  std::string role;
+  std::uint32_t nodes = 0;
+  ReplayDecisionCandidate chosen;
+  std::vector<ReplayDecisionCandidate> top;
+  std::vector<ReplayDecisionState> states;
+  bool operator==(const ReplayDecision&) const = default;
+};
+
 struct Replay {
   std::string team_l, team_r;
   std::vector<ReplayFrame> frames;
   std::vector<ReplayMessage> messages;
   std::vector<DebugRecord> debug;
+  std::vector<ReplayDecision> decisions;  ///< sorted by frame, then object
   /// Extra header keys written verbatim into the header JSON object (a JSON object text such
   /// as {"source":{...},"params":{...}}); filled by make_replay, kept by decode_replay.
   std::string header_extra_json = "{}";
@@ -88,8 +116,12 @@ Result<Replay> decode_replay(std::string_view bytes);
 /// A readable dump (one line per frame) for debugging.
 std::string replay_to_text(const Replay& replay);
 
-/// Reads an rcg (any format, plain or gzip) and writes its replay to `out`.
-Result<void> convert_rcg_to_replay(const std::string& in, const std::string& out);
+/// Reads an rcg (any format, plain or gzip) and writes its replay to `out`. The decision debug
+/// stream is attached (section 0x41) from `decisions` (a .jsonl file or a directory of them)
+/// or, when that is empty, from the stream next to the rcg (decision_log.h); bad debug lines
+/// are skipped and reported in `warnings` (may be null).
+Result<void> convert_rcg_to_replay(const std::string& in, const std::string& out,
+                                   const std::string& decisions = {}, std::vector<Error>* warnings = nullptr);
 
 /// rcssserver angle helpers used by the quantisation (exposed for tests).
 std::int32_t replay_cm(double metres);      ///< lround(v * 100)

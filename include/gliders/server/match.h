@@ -23,6 +23,8 @@ struct MatchConfig {
   std::string log_date = "20260101000000-";  ///< fixed date of the file names (see StadiumOptions)
   std::string result_date = "202601010000";
   bool write_logs = true;
+  /// Non-empty: the players write their decision debug stream there (MemberSpec::debug_dir).
+  std::string debug_dir;
   /// Defaults for a match: synch mode, auto mode, logs into sp.game_log_dir/text_log_dir.
   static MatchConfig defaults();
 };
@@ -47,6 +49,6 @@ Result<MatchResult> run_team_match(const MatchConfig& config, const TeamRegistry
 /// The clients of one registry team (players 1..11 with unum 1 as goalie, then the coach).
 Result<std::vector<std::unique_ptr<Client>>> make_team(const TeamEntry& team, const std::string& team_name,
                                                        bool left, std::uint64_t match_seed,
-                                                       double version = 19.0);
+                                                       double version = 19.0, const std::string& debug_dir = {});
 
 }  // namespace gliders::server

@@ -30,6 +30,7 @@ struct MemberSpec {
                           ///< the side and the unum; use Rng(seed) or Rng::derive(seed, ...))
   double version = 19.0;  ///< protocol version the client should declare
   bool left = true;       ///< the side the match expects it on (informative: the server decides)
+  std::string debug_dir;  ///< non-empty: write the decision debug stream there (docs/debug-format.md)
 };
 
 using ClientFactory = std::function<std::unique_ptr<Client>(const MemberSpec&)>;

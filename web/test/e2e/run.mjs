@@ -10,7 +10,7 @@
 // GLIDERS_E2E_SCREENSHOT (where to write a screenshot; default web/test-results/player.png),
 // GLIDERS_E2E_ONLY (a substring: test only the logs whose path contains it).
 import { spawn } from 'node:child_process';
-import { existsSync, mkdirSync, mkdtempSync, readdirSync, rmSync, statSync } from 'node:fs';
+import { copyFileSync, existsSync, mkdirSync, mkdtempSync, readdirSync, rmSync, statSync, writeFileSync } from 'node:fs';
 import { tmpdir } from 'node:os';
 import { dirname, join, relative, resolve } from 'node:path';
 import { fileURLToPath } from 'node:url';
@@ -54,9 +54,9 @@ function fixtureLogs() {
 }
 
 /// Starts the view server; resolves with {proc, base} once it printed its address.
-function startServer(cacheDir) {
+function startServer(cacheDir, root = FIXTURES) {
   return new Promise((resolveStart, rejectStart) => {
-    const proc = spawn(BIN, ['view', FIXTURES, '--host', '127.0.0.1', '--port', '0', '--cache', cacheDir], { stdio: ['ignore', 'pipe', 'pipe'] });
+    const proc = spawn(BIN, ['view', root, '--host', '127.0.0.1', '--port', '0', '--cache', cacheDir], { stdio: ['ignore', 'pipe', 'pipe'] });
     let out = '';
     let err = '';
     const timer = setTimeout(() => rejectStart(new Error(`server did not start within 20 s; stdout: ${out} stderr: ${err}`)), 20000);
@@ -145,6 +145,65 @@ async function fetchReplay(base, path) {
   const res = await fetch(`${base}api/replay?path=${encodeURIComponent(path)}`);
   if (!res.ok) throw new Error(`GET replay ${path}: ${res.status} ${await res.text()}`);
   return decodeReplay(new Uint8Array(await res.arrayBuffer()));
+}
+
+// 5. The decision overlay (docs/debug-format.md): a short fixture game with a hand-written
+//    debug stream next to it, in a directory of its own served by a second server. The server
+//    converts the rcg and attaches the stream; the page must draw the chosen state's marker
+//    (orange, #ff9f1c) where the record puts it, and 'd' must hide it.
+const DEBUG_GAME = 'rcg/v2-binary-short.rcg.gz';
+async function checkDecisionOverlay(page, work) {
+  const src = join(FIXTURES, DEBUG_GAME);
+  if (!existsSync(src)) return;
+  const root = join(work, 'debug-root');
+  mkdirSync(root, { recursive: true });
+  copyFileSync(src, join(root, 'game.rcg.gz'));
+  const state = { tactic: 'open_space', x: 30, y: 20, value: 0.5 };
+  const lines = [];
+  for (let t = 1; t <= 3000; ++t) {
+    const chosen = { kind: 'pass', x: 25, y: 15, rating: 1.25, receiver: 9, state };
+    lines.push(JSON.stringify({ t, side: 'l', unum: 7, team: 'x', role: 'holder', nodes: 12, chosen,
+      top: [chosen, { kind: 'dribble', x: 10, y: -10, rating: 3, state: { tactic: 'goal', x: 52.5, y: 0, value: 0 } }],
+      states: [state, { tactic: 'goal', x: 52.5, y: 0, value: 0 }] }));
+  }
+  lines.push('{"t": broken');
+  writeFileSync(join(root, 'game.debug.jsonl'), `${lines.join('\n')}\n`);
+  const server = await startServer(join(work, 'cache-debug'), root);
+  try {
+    const replay = await fetchReplay(server.base, 'game.rcg.gz');
+    const index = replay.frames.findIndex((f) => f.decisions && f.decisions.length && f.mode === 'play_on');
+    check('debug stream: the converter attached the decisions', replay.hasDecisions && index >= 0, `first frame with one: ${index}`);
+    if (index < 0) return;
+    await page.goto(`${server.base}?replay=${encodeURIComponent('game.rcg.gz')}`);
+    const error = await waitReady(page, 'game.rcg.gz');
+    check('debug stream: the game loads', !error, error || '');
+    await page.$eval('#seek', (el, v) => { el.value = String(v); el.dispatchEvent(new Event('input', { bubbles: true })); }, index);
+    await page.waitForFunction((v) => Number(document.getElementById('field').dataset.frame) === v, index, { timeout: 5000 });
+    const s0 = await shown(page);
+    const at = expectedScreen(state, s0.cssW, s0.cssH);
+    const on = await page.evaluate((pt) => {
+      const c = document.getElementById('field');
+      const dpr = c.width / c.getBoundingClientRect().width;
+      const d = c.getContext('2d').getImageData(Math.round(pt.x * dpr), Math.round(pt.y * dpr), 1, 1).data;
+      return { n: Number(c.dataset.decisions), text: c.dataset.decisionText, pixel: [d[0], d[1], d[2]] };
+    }, at);
+    const orange = (p) => p[0] > 220 && p[1] > 130 && p[1] < 185 && p[2] < 70;
+    check('decision overlay: one traced decision drawn, with its text', on.n === 1 && on.text.startsWith('l7 holder: pass→9 open_space'), `${on.n} "${on.text}"`);
+    check('decision overlay: the state marker is drawn at its place', orange(on.pixel), `rgb(${on.pixel}) at ${at.x.toFixed(1)},${at.y.toFixed(1)}`);
+    await page.screenshot({ path: SHOT.replace(/\.png$/, '-decisions.png') });
+    await page.focus('#field');
+    await page.keyboard.press('d');
+    await page.waitForFunction(() => document.getElementById('field').dataset.decisions === '0', null, { timeout: 5000 }).catch(() => {});
+    const off = await page.evaluate((pt) => {
+      const c = document.getElementById('field');
+      const dpr = c.width / c.getBoundingClientRect().width;
+      const d = c.getContext('2d').getImageData(Math.round(pt.x * dpr), Math.round(pt.y * dpr), 1, 1).data;
+      return { n: Number(c.dataset.decisions), checked: document.getElementById('opt-decision').checked, pixel: [d[0], d[1], d[2]] };
+    }, at);
+    check("decision overlay: 'd' hides it and unticks the box", off.n === 0 && !off.checked && !orange(off.pixel), `${off.n}, checked ${off.checked}, rgb(${off.pixel})`);
+  } finally {
+    await stopServer(server.proc);
+  }
 }
 
 async function main() {
@@ -284,6 +343,7 @@ async function main() {
       await page.keyboard.press('Escape');
       check('Esc closes it', await page.$eval('#help', (h) => h.hidden));
     }
+    await checkDecisionOverlay(page, work);
     check('no errors in the page', pageErrors.length === 0, pageErrors.slice(0, 3).join(' | '));
   } finally {
     if (context) await context.close().catch(() => {});
