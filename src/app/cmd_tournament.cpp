@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "gliders/tournament/report.h"
 #include "gliders/tournament/runner.h"
 #include "team_registry.h"
 
@@ -81,12 +82,15 @@ Run add_tournament(CLI::App& app) {
       fmt::print(stderr, "{}[{}/{}] gd {:+.2f} [{:+.2f}, {:+.2f}]  W/D/L {}/{}/{}  failed {}  ETA {}  ({}){}",
                  tty ? "\r\033[K" : "", p.done, p.total, s.gd.mean, s.gd.low, s.gd.high, s.wins, s.draws,
                  s.losses, s.failed, fmt_eta(p.eta_s), last, tty ? "" : "\n");
+      (void)tournament::write_report(c.out);  // the report follows the games; errors are reported at the end
     });
     if (tty) fmt::print(stderr, "\n");
     if (!res) {
       fmt::print(stderr, "gliders tournament: {}\n", res.error().to_string());
       return 1;
     }
+    if (auto rep = tournament::write_report(c.out); !rep)
+      fmt::print(stderr, "gliders tournament: report: {}\n", rep.error().to_string());
     const auto& s = res->summary;
     if (args->json) {
       nlohmann::json j = {{"team_a", c.team_a},        {"team_b", c.team_b},          {"games", s.games},

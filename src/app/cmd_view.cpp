@@ -11,6 +11,7 @@
 
 #include "commands.h"
 #include "gliders/log/replay.h"
+#include "gliders/view/reports.h"
 #include "gliders/view/server.h"
 
 namespace gliders::app {
@@ -76,6 +77,8 @@ Run add_view(CLI::App& app) {
     fmt::print("gliders view: serving {} at http://{}:{}/ (player files {}, cache {})\n",
                std::filesystem::weakly_canonical(o.root, ec).string(), o.host, *port, o.web_dir.string(),
                o.cache_dir.string());
+    if (auto reports = view::list_reports(o.root, o.max_depth, o.cache_dir); reports && !reports->empty())
+      fmt::print("gliders view: {} tournament report(s) at http://{}:{}/reports\n", reports->size(), o.host, *port);
     std::fflush(stdout);
 
     std::thread watcher([&server, signals] {

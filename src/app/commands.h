@@ -21,5 +21,6 @@ Run add_bench(CLI::App& app);  // cmd_bench.cpp
 Run add_player(CLI::App& app);  // cmd_player.cpp
 Run add_coach(CLI::App& app);  // cmd_coach.cpp
 Run add_tournament(CLI::App& app);  // cmd_tournament.cpp
+Run add_report(CLI::App& app);  // cmd_report.cpp
 
 }  // namespace gliders::app

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "gliders/view/server.h"
+#include "report_routes.h"
 
 namespace gliders::view {
 
@@ -92,6 +93,7 @@ struct Server::Impl {
   }
 
   void setup_routes() {
+    add_report_routes(http, options);  // /reports, /report/... (reports.h)
     http.Get("/", [this](const httplib::Request&, httplib::Response& res) { serve_static("index.html", res); });
     http.Get("/index.html", [this](const httplib::Request&, httplib::Response& res) { serve_static("index.html", res); });
     http.Get(R"(/((?:src|css)/.+))", [this](const httplib::Request& req, httplib::Response& res) {

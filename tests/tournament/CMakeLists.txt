@@ -2,7 +2,7 @@ if(NOT TARGET gliders_tournament)
   return()
 endif()
 find_package(SQLite3 REQUIRED)
-add_executable(gliders_tournament_tests test_stats.cpp test_store.cpp)
+add_executable(gliders_tournament_tests test_stats.cpp test_store.cpp report_test.cpp)
 target_link_libraries(gliders_tournament_tests PRIVATE gliders_tournament GTest::gtest_main gliders_warnings)
 gtest_discover_tests(gliders_tournament_tests PROPERTIES LABELS unit)
 

@@ -29,3 +29,11 @@ if(TARGET gliders)
   add_dependencies(view_cli_tests gliders)
   gtest_discover_tests(view_cli_tests PROPERTIES LABELS e2e DISCOVERY_TIMEOUT 60)
 endif()
+
+# Tournament reports served by the view (the real report from gliders_tournament).
+if(TARGET gliders_tournament)
+  add_executable(view_report_tests reports_test.cpp)
+  target_link_libraries(view_report_tests PRIVATE gliders_view gliders_tournament PkgConfig::HTTPLIB
+    GTest::gtest_main Threads::Threads gliders_warnings)
+  gtest_discover_tests(view_report_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+endif()

@@ -65,6 +65,7 @@ struct ServerOptions {
 ///   GET /src/*, /css/*       → the player's modules and style sheets
 ///   GET /api/list            → {"root": name, "logs": [{"path","kind":"replay"|"rcg","bytes"}]}
 ///   GET /api/replay?path=REL → the replay bytes (rcg converted and cached first)
+///   GET /reports, /report/REL → tournament reports and their replay links (reports.h)
 /// Bad paths get 403, missing files 404, failed conversions 500 with a text body.
 class Server {
  public:
