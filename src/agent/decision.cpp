@@ -8,6 +8,7 @@
 #include "gliders/agent/intercept.h"
 #include "gliders/agent/kick.h"
 #include "gliders/agent/neck.h"
+#include "gliders/agent/positioning.h"
 #include "gliders/agent/setplay.h"
 #include "gliders/core/angle.h"
 
@@ -260,6 +261,11 @@ Act BaseBrain::position_by_formation(const Scene& s) {
   const InterceptTable table = intercept_table(s, 30);
   const bool ours = table.our_ball();
   const Formation& f = ours ? cfg_.formations.offense : cfg_.formations.defense;
+  if (cfg_.positioning == OffBallPositioning::DesirableStates) {
+    const PositionChoice c = choose_position(s, f, table);
+    if (trace_.cycle < 0) trace_ = position_trace(s, c);  // the holder search did not trace
+    return go_to_position(s, c);
+  }
   Vec2 p = f.position(s.self.unum, s.ball.pos);
   if (s.offside_line_x > 0.0) p.x = std::min(p.x, s.offside_line_x - 1.0);
   GoToOptions opt;

@@ -133,8 +133,12 @@ Result<MatchResult> run_team_match(const MatchConfig& config, const TeamRegistry
   const TeamEntry* r = registry.find(right);
   if (!l) return tl::unexpected(Error{"match", 0, "unknown team '" + left + "'"});
   if (!r) return tl::unexpected(Error{"match", 0, "unknown team '" + right + "'"});
-  const std::string name_r = left == right ? right + "_2" : right;
-  auto lc = make_team(*l, left, true, config.seed, 19.0, config.debug_dir);
+  // (init TEAM ...) accepts at most 15 characters: longer registry names are cut
+  const auto wire = [](std::string n, std::size_t max) { return n.size() > max ? n.substr(0, max) : n; };
+  const std::string name_l = wire(left, 15);
+  std::string name_r = wire(right, 15);
+  if (name_r == name_l) name_r = wire(right, 13) + "_2";
+  auto lc = make_team(*l, name_l, true, config.seed, 19.0, config.debug_dir);
   if (!lc) return tl::unexpected(lc.error());
   auto rc = make_team(*r, name_r, false, config.seed, 19.0, config.debug_dir);
   if (!rc) return tl::unexpected(rc.error());
