@@ -56,6 +56,24 @@ std::array<int, 12> choose_player_types(const std::vector<PlayerType>& types,
   return out;
 }
 
+// Freeform is allowed whenever play is stopped (spec: not play_on); the server's allowance
+// (say_coach_cnt_max per half) is far above what changes of the estimates need.
+void CoachAgent::tell_opponent_types(std::vector<std::string>& out) {
+  constexpr int kMaxMessages = 40;
+  if (!connected_ || type_messages_ >= kMaxMessages) return;
+  // Only modes that surely stop play (a card or a drop ball can leave play on).
+  bool stopped = false;
+  for (const char* m : {"kick_off_", "kick_in_", "corner_kick_", "goal_kick_", "free_kick_", "indirect_free_kick_",
+                        "goal_l", "goal_r", "foul_", "offside_", "back_pass_", "catch_fault_", "half_time"})
+    stopped = stopped || play_mode_.rfind(m, 0) == 0;
+  if (!stopped) return;
+  const std::string text = encode_opponent_types(opponent_types());
+  if (text == sent_opponent_types_) return;
+  out.push_back(fmt::format("(say (freeform \"{}\"))", text));
+  sent_opponent_types_ = text;
+  ++type_messages_;
+}
+
 CoachAgent::CoachAgent(CoachConfig cfg) : cfg_(std::move(cfg)) {}
 
 std::string CoachAgent::init_message() {
@@ -83,6 +101,9 @@ void CoachAgent::on_datagram(std::string_view text, std::vector<std::string>& ou
     }
     case PerceptKind::SeeGlobal: {
       see_ = std::move(p->global);
+      for (const auto& pl : see_.players)
+        if (!pl.team.empty() && pl.team != cfg_.team) opponent_estimator_.observe(see_.time, pl.unum, pl.pos, pl.vel);
+      tell_opponent_types(out);
       if (cfg_.assign_types && !assigned_ && play_mode_ == "before_kick_off" &&
           types_.size() >= static_cast<std::size_t>(std::max(1, pp_.player_types))) {
         int ours = 0;
@@ -110,6 +131,8 @@ void CoachAgent::on_datagram(std::string_view text, std::vector<std::string>& ou
     case PerceptKind::ChangePlayerType:
       if (p->change_type.type && p->change_type.unum >= 1 && p->change_type.unum <= 11)
         current_types_[static_cast<std::size_t>(p->change_type.unum)] = *p->change_type.type;
+      else if (!p->change_type.type && !p->change_type.goalie)
+        opponent_estimator_.reset(p->change_type.unum);
       return;
     case PerceptKind::Think: out.emplace_back("(done)"); return;
     case PerceptKind::Error:

@@ -22,6 +22,7 @@ Scene scene_from_world(const WorldModel& w) {
   s.self_type = s.default_type;
   for (const auto& t : types)
     if (t.id == w.self().type_id) s.self_type = t;
+  if (!types.empty()) s.types = &types;
   s.self = w.self();
   s.ball = w.ball();
   s.teammates = w.teammates();

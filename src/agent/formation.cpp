@@ -8,6 +8,8 @@
 #include <limits>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "gliders/core/geometry.h"
 #include "gliders/core/voronoi.h"
 
@@ -188,6 +190,79 @@ Result<Formation> parse_text(const Lines& L, std::string_view where) {
   return Formation::from_samples(std::move(samples), roles);
 }
 
+// helios-base / librcsc 2023+ JSON form: {"method": "DelaunayTriangulation", "role": [{"number",
+// "name", "type", "pair"} x11], "data": [{"index", "ball": {"x","y"}, "1": {"x","y"}, ...}]}.
+// Errors name the JSON pointer of the offending value (the byte offset only for syntax errors).
+Result<Formation> parse_json(std::string_view text, std::string_view where) {
+  using nlohmann::json;
+  json doc;
+  try {
+    doc = json::parse(text.begin(), text.end());
+  } catch (const json::parse_error& e) {
+    return fail(std::string(where), e.byte > 0 ? e.byte - 1 : 0, std::string("bad JSON: ") + e.what());
+  }
+  auto bad = [&](const std::string& at, const std::string& what) { return fail(std::string(where) + " " + at, 0, what); };
+  if (!doc.is_object()) return bad("/", "the top level must be an object");
+  const auto method = doc.find("method");
+  if (method == doc.end() || !method->is_string()) return bad("/method", "missing method name");
+  const std::string m = method->get<std::string>();
+  if (m != "DelaunayTriangulation" && m != "Static")
+    return bad("/method", "unsupported method '" + m + "' (DelaunayTriangulation or Static)");
+
+  auto roles = Formation::default_roles();
+  const auto role_array = doc.find("role");
+  if (role_array == doc.end() || !role_array->is_array()) return bad("/role", "missing role array");
+  std::array<bool, 11> role_seen{};
+  for (std::size_t i = 0; i < role_array->size(); ++i) {
+    const json& r = (*role_array)[i];
+    const std::string at = "/role/" + std::to_string(i);
+    if (!r.is_object()) return bad(at, "a role must be an object");
+    const auto number = r.find("number"), name = r.find("name"), type = r.find("type"), pair = r.find("pair");
+    if (number == r.end() || !number->is_number_integer()) return bad(at + "/number", "missing integer number");
+    const int unum = number->get<int>();
+    if (unum < 1 || unum > 11) return bad(at + "/number", "number must be 1..11, not " + std::to_string(unum));
+    if (name == r.end() || !name->is_string()) return bad(at + "/name", "missing role name");
+    if (type == r.end() || !type->is_string()) return bad(at + "/type", "missing role type");
+    const std::string t = type->get<std::string>();
+    if (t != "G" && t != "DF" && t != "MF" && t != "FW") return bad(at + "/type", "role type must be G, DF, MF or FW, not '" + t + "'");
+    if (pair == r.end() || !pair->is_number_integer()) return bad(at + "/pair", "missing integer pair");
+    const int sym = pair->get<int>();
+    if (sym < -1 || sym > 11) return bad(at + "/pair", "pair must be -1..11");
+    const auto u = static_cast<std::size_t>(unum - 1);
+    if (role_seen[u]) return bad(at + "/number", "role " + std::to_string(unum) + " given twice");
+    role_seen[u] = true;
+    roles[u] = {name->get<std::string>(), t, sym};
+  }
+  for (std::size_t u = 0; u < 11; ++u)
+    if (!role_seen[u]) return bad("/role", "no role for player " + std::to_string(u + 1));
+
+  const auto data = doc.find("data");
+  if (data == doc.end() || !data->is_array() || data->empty()) return bad("/data", "missing or empty data array");
+  auto point = [&](const json& sample, const std::string& key, const std::string& at, Vec2& out) -> Result<bool> {
+    const auto p = sample.find(key);
+    if (p == sample.end() || !p->is_object()) return bad(at + "/" + key, "missing position");
+    const auto x = p->find("x"), y = p->find("y");
+    if (x == p->end() || !x->is_number()) return bad(at + "/" + key + "/x", "missing number");
+    if (y == p->end() || !y->is_number()) return bad(at + "/" + key + "/y", "missing number");
+    out = {x->get<double>(), y->get<double>()};
+    if (!std::isfinite(out.x) || !std::isfinite(out.y)) return bad(at + "/" + key, "not a finite position");
+    return true;
+  };
+  std::vector<FormationSample> samples;
+  for (std::size_t i = 0; i < data->size(); ++i) {
+    const json& d = (*data)[i];
+    const std::string at = "/data/" + std::to_string(i);
+    if (!d.is_object()) return bad(at, "a sample must be an object");
+    FormationSample s;
+    if (auto ok = point(d, "ball", at, s.ball); !ok) return tl::unexpected(ok.error());
+    for (std::size_t u = 0; u < 11; ++u)
+      if (auto ok = point(d, std::to_string(u + 1), at, s.players[u]); !ok) return tl::unexpected(ok.error());
+    samples.push_back(s);
+  }
+  if (m == "Static") return Formation::from_positions(samples.front().players, roles);
+  return Formation::from_samples(std::move(samples), roles);
+}
+
 /// Nearest point to p on triangle (a, b, c) and whether p is inside.
 Vec2 nearest_on_triangle(Vec2 p, Vec2 a, Vec2 b, Vec2 c) {
   const double s1 = (b - a).cross(p - a), s2 = (c - b).cross(p - b), s3 = (a - c).cross(p - c);
@@ -227,6 +302,8 @@ Formation Formation::from_positions(const std::array<Vec2, 11>& positions, std::
 }
 
 Result<Formation> Formation::parse(std::string_view text, std::string_view where) {
+  const auto lead = text.find_first_not_of(" \t\r\n");
+  if (lead != std::string_view::npos && (text[lead] == '{' || text[lead] == '[')) return parse_json(text, where);
   Lines L(text);
   if (L.lines.empty()) return fail(std::string(where), 0, "empty formation file");
   const std::string& first = L.lines[0].first;

@@ -105,6 +105,7 @@ void PlayerAgent::decide(std::vector<std::string>& out, bool with_done) {
     ++stats_.thinks;
     stats_.think_ns_total += ns;
     stats_.think_ns_max = std::max<std::int64_t>(stats_.think_ns_max, ns);
+    stats_.think_ns.add(ns);
     if (cfg_.on_trace)
       if (const DecisionTrace* t = brain_->trace(); t && t->cycle >= 0 && t->cycle == wm_.cycle()) cfg_.on_trace(*t, wm_);
   }

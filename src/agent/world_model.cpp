@@ -1,5 +1,6 @@
 // The world model: self-localisation, ball and player tracking, play mode (see world_model.h).
 #include "gliders/agent/world_model.h"
+#include "gliders/agent/type_estimator.h"
 
 #include <algorithm>
 #include <cmath>
@@ -157,6 +158,7 @@ double SelfState::face() const { return normalize_deg(body + neck); }
 WorldModel::WorldModel() : sp_(ServerParams::defaults()), pp_(PlayerParams::defaults()) {
   teammate_types_.fill(-1);
   opponent_type_changed_.fill(false);
+  opponent_types_.fill(-1);
   types_.push_back(PlayerType::default_type(sp_));
 }
 
@@ -225,6 +227,9 @@ void WorldModel::on_change_player_type(const ChangePlayerType& c) {
       if (p.unum == c.unum) p.type_id = *c.type;
   } else if (!c.goalie) {
     opponent_type_changed_[static_cast<std::size_t>(c.unum)] = true;
+    opponent_types_[static_cast<std::size_t>(c.unum)] = -1;  // until the coach tells again
+    for (auto& p : opponents_)
+      if (p.unum == c.unum) p.type_id = -1;
   }
 }
 
@@ -486,6 +491,8 @@ PlayerObject* WorldModel::find_or_add(std::vector<PlayerObject>& list, Team team
   list.back().unum = unum;
   if (team == Team::Ours && unum >= 1 && unum <= 11)
     list.back().type_id = teammate_types_[static_cast<std::size_t>(unum)];
+  if (team == Team::Theirs && unum >= 1 && unum <= 11)
+    list.back().type_id = opponent_types_[static_cast<std::size_t>(unum)];
   return &list.back();
 }
 
@@ -620,6 +627,12 @@ void WorldModel::update_hear(const Hear& h) {
     set_play_mode(h.message);
   } else if (h.sender == HearSender::Teammate && !h.partial) {
     decode_say(m);
+  } else if (h.sender == HearSender::OnlineCoach && h.coach_side == side_) {
+    if (auto types = decode_opponent_types(h.message)) {
+      opponent_types_ = *types;
+      for (auto& p : opponents_)
+        if (p.unum >= 1 && p.unum <= 11) p.type_id = opponent_types_[static_cast<std::size_t>(p.unum)];
+    }
   }
   heard_.push_back(std::move(m));
 }

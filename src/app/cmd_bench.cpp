@@ -6,6 +6,7 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
@@ -14,6 +15,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "gliders/agent/think_time.h"
 #include "gliders/log/rcg.h"
 #include "gliders/log/rcg_writer.h"
 #include "gliders/log/replay.h"
@@ -68,6 +70,15 @@ std::string default_fixture() {
   return {};
 }
 
+// Think-time figures of several games: the same team names add up.
+void merge_team_stats(std::vector<agent::TeamAgentStats>& into, const std::vector<agent::TeamAgentStats>& game) {
+  for (const auto& t : game) {
+    auto it = std::find_if(into.begin(), into.end(), [&](const auto& x) { return x.team == t.team; });
+    if (it == into.end()) into.push_back(t);
+    else it->think_ns.merge(t.think_ns);
+  }
+}
+
 }  // namespace
 
 Run add_bench(CLI::App& app) {
@@ -100,6 +111,7 @@ Run add_bench(CLI::App& app) {
     std::int64_t steps = 0;
     std::uint64_t signature = 0xcbf29ce484222325ULL;
     std::vector<std::string> scores;
+    std::vector<agent::TeamAgentStats> think_stats;  // per team name, over all games
     for (int g = 0; g < args->games; ++g) {
       server::MatchConfig cfg = server::MatchConfig::defaults();
       cfg.seed = args->seed + static_cast<std::uint64_t>(g);
@@ -109,6 +121,9 @@ Run add_bench(CLI::App& app) {
       cfg.sp.penalty_shoot_outs = false;
       cfg.sp.game_log_dir = out.string();
       cfg.sp.text_log_dir = out.string();
+      cfg.observe = [&think_stats](const sim::World&, std::span<const std::unique_ptr<Client>> clients, bool finished) {
+        if (finished) merge_team_stats(think_stats, agent::team_agent_stats(clients));
+      };
       const auto t0 = std::chrono::steady_clock::now();
       auto r = server::run_team_match(cfg, registry, args->team, args->team);
       match_seconds += seconds_since(t0);
@@ -172,6 +187,10 @@ Run add_bench(CLI::App& app) {
     md += fmt::format("| its rcg input | {:.1f} MB plain, {:.1f} MB gzipped | | |\n", plain_bytes / 1e6, input.size() / 1e6);
     md += fmt::format("| conversion time (read gzipped rcg + encode) | {:.2f} s | | |\n", convert_seconds);
     md += fmt::format("| peak memory after the match(es) | {:.0f} MB | | |\n", rss_after_matches / 1024.0);
+    for (const auto& t : think_stats)
+      md += fmt::format("| think time per player-cycle, {} ({} thinks): median / p99 / max | {:.3f} / {:.3f} / {:.3f} ms | 100 ms cycle | |\n",
+                        t.team, t.think_ns.count(), t.think_ns.quantile_ns(0.5) / 1e6, t.think_ns.quantile_ns(0.99) / 1e6,
+                        t.think_ns.max_ns() / 1e6);
 
     fmt::print("{}", md);
     for (const auto& s : scores) fmt::print("match: {}\n", s);

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "gliders/agent/think_time.h"
 #include "gliders/core/params.h"
 #include "gliders/log/decision_log.h"
 #include "gliders/server/match.h"
@@ -62,11 +63,19 @@ Run add_match(CLI::App& app) {
     // The log's name (with the score) is known only at the end: the stream goes to a fixed
     // directory first and is moved next to the rcg afterwards.
     if (args->debug) cfg.debug_dir = cfg.sp.game_log_dir + "/" + args->date + "debug-in-progress";
+    std::vector<agent::TeamAgentStats> think_stats;  // measurement only, printed on stderr
+    cfg.observe = [&think_stats](const sim::World&, std::span<const std::unique_ptr<Client>> clients, bool finished) {
+      if (finished) think_stats = agent::team_agent_stats(clients);
+    };
     auto r = server::run_team_match(cfg, reg, args->left, args->right);
     if (!r) {
       fmt::print(stderr, "gliders match: {}\n", r.error().to_string());
       return 1;
     }
+    for (const auto& t : think_stats)
+      fmt::print(stderr, "think time {}: median {:.3f} p99 {:.3f} max {:.3f} ms per player-cycle; {} errors, {} warnings\n",
+                 t.team, t.think_ns.quantile_ns(0.5) / 1e6, t.think_ns.quantile_ns(0.99) / 1e6, t.think_ns.max_ns() / 1e6,
+                 t.errors + t.coach_errors, t.warnings);
     fmt::print("{} {} - {} {}\n", r->team_l, r->score_l, r->score_r, r->team_r);
     if (!r->logs.rcg.empty()) fmt::print("rcg: {}\n", r->logs.rcg);
     if (!r->logs.rcl.empty()) fmt::print("rcl: {}\n", r->logs.rcl);

@@ -80,11 +80,13 @@ Result<MatchResult> run_match(const MatchConfig& config, std::vector<std::unique
         const std::size_t n = deliver();
         if (st.barrier_met() || n == 0) break;
       }
+      if (config.observe) config.observe(st.world(), clients, false);
       st.end_think(!st.barrier_met());
     }
     if (st.now_ms() > max_ms)
       return tl::unexpected(Error{"run_match", 0, fmt::format("match did not end after {} ms of virtual time", max_ms)});
   }
+  if (config.observe) config.observe(st.world(), clients, true);
   MatchResult r;
   const sim::World& w = st.world();
   r.team_l = w.teams[0].name;

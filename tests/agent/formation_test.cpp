@@ -109,6 +109,91 @@ TEST(Formation, ErrorsNameTheLine) {
   EXPECT_FALSE(Formation::parse("Formation Static\n1 Goalie -50 0\n", "missing").has_value());
 }
 
+// A hand-written file in librcsc's JSON form (formation_dt, 2023+): three samples.
+std::string json_formation(double ball2_x = 30.0) {
+  std::ostringstream o;
+  o << "{\n \"method\" : \"DelaunayTriangulation\",\n \"role\" : [\n";
+  const char* names[] = {"Goalie", "CenterBack", "CenterBack", "SideBack", "SideBack", "DefensiveHalf",
+                         "OffensiveHalf", "OffensiveHalf", "SideForward", "SideForward", "CenterForward"};
+  const char* types[] = {"G", "DF", "DF", "DF", "DF", "MF", "MF", "MF", "FW", "FW", "FW"};
+  const int pairs[] = {0, -1, 2, -1, 4, 0, -1, 7, -1, 9, 0};
+  for (int u = 1; u <= 11; ++u)
+    o << "  { \"number\" : " << u << ", \"name\" : \"" << names[u - 1] << "\", \"type\" : \"" << types[u - 1]
+      << "\", \"pair\" : " << pairs[u - 1] << " }" << (u < 11 ? ",\n" : "\n");
+  o << " ],\n \"data\" : [\n";
+  const double balls[3][2] = {{0.0, 0.0}, {ball2_x, 0.0}, {0.0, 20.0}};
+  for (int k = 0; k < 3; ++k) {
+    o << "  { \"index\" : " << k << ", \"ball\" : { \"x\" : " << balls[k][0] << ", \"y\" : " << balls[k][1] << " }";
+    for (int u = 1; u <= 11; ++u)
+      o << ", \"" << u << "\" : { \"x\" : " << -50.0 + 4.0 * u + balls[k][0] / 2 << ", \"y\" : " << u - 6.0 + balls[k][1] / 2 << " }";
+    o << " }" << (k < 2 ? ",\n" : "\n");
+  }
+  o << " ]\n}\n";
+  return o.str();
+}
+
+TEST(Formation, ReadsJson) {
+  auto f = Formation::parse(json_formation(), "normal.conf");
+  ASSERT_TRUE(f.has_value()) << f.error().to_string();
+  EXPECT_FALSE(f->is_static());
+  EXPECT_EQ(f->samples().size(), 3u);
+  EXPECT_EQ(f->role(6).name, "DefensiveHalf");
+  EXPECT_EQ(f->role(6).type, "MF");
+  EXPECT_EQ(f->role(3).symmetry, 2);
+  EXPECT_EQ(f->role(2).symmetry, -1);
+  // exact at a sample, linear blend inside the triangle
+  EXPECT_NEAR(f->position(11, {30, 0}).x, -50.0 + 44.0 + 15.0, 1e-9);
+  EXPECT_NEAR(f->position(11, {10, 5}).x, -50.0 + 44.0 + 5.0, 1e-9);
+  EXPECT_NEAR(f->position(11, {10, 5}).y, 5.0 + 2.5, 1e-9);
+  // and the same positions as the CSV the formation writes
+  auto g = Formation::parse(f->to_csv(), "csv");
+  ASSERT_TRUE(g.has_value()) << g.error().to_string();
+  EXPECT_NEAR(g->position(7, {12, 4}).dist(f->position(7, {12, 4})), 0.0, 1e-9);
+}
+
+TEST(Formation, ReadsJsonStatic) {
+  std::string text = json_formation();
+  text.replace(text.find("DelaunayTriangulation"), 21, "Static");
+  auto f = Formation::parse(text, "static.conf");
+  ASSERT_TRUE(f.has_value()) << f.error().to_string();
+  EXPECT_TRUE(f->is_static());
+  EXPECT_EQ(f->position(1, {30, 30}).x, -46.0);
+}
+
+TEST(Formation, JsonErrorsNameFileAndPosition) {
+  auto expect_error = [](std::string text, const std::string& where_part, const std::string& what_part) {
+    auto f = Formation::parse(text, "f.conf");
+    ASSERT_FALSE(f.has_value()) << where_part;
+    EXPECT_NE(f.error().where.find("f.conf"), std::string::npos) << f.error().to_string();
+    EXPECT_NE(f.error().to_string().find(where_part), std::string::npos) << f.error().to_string();
+    EXPECT_NE(f.error().what.find(what_part), std::string::npos) << f.error().to_string();
+  };
+  const std::string good = json_formation();
+  auto replaced = [&](const std::string& from, const std::string& to) {
+    std::string t = good;
+    t.replace(t.find(from), from.size(), to);
+    return t;
+  };
+  // syntax error: the byte offset of the problem
+  {
+    std::string t = good.substr(0, good.size() / 2);
+    auto f = Formation::parse(t, "f.conf");
+    ASSERT_FALSE(f.has_value());
+    EXPECT_EQ(f.error().where, "f.conf");
+    EXPECT_GT(f.error().offset, 0u);
+    EXPECT_NE(f.error().what.find("bad JSON"), std::string::npos);
+  }
+  expect_error(replaced("DelaunayTriangulation", "Voronoi"), "/method", "unsupported method");
+  expect_error(replaced("\"number\" : 5,", "\"number\" : 12,"), "/role/4/number", "1..11");
+  expect_error(replaced("\"number\" : 5,", "\"number\" : 4,"), "/role/4/number", "twice");
+  expect_error(replaced("\"type\" : \"MF\"", "\"type\" : \"XX\""), "/role/5/type", "G, DF, MF or FW");
+  expect_error(replaced("\"10\" : { \"x\" : ", "\"10\" : { \"xx\" : "), "/data/0/10/x", "missing number");
+  expect_error(replaced("\"ball\"", "\"bal\""), "/data/0/ball", "missing position");
+  expect_error(replaced("\"data\"", "\"samples\""), "/data", "missing");
+  expect_error("{ \"method\" : \"DelaunayTriangulation\" }", "/role", "missing role");
+  expect_error("[1, 2]", "/", "object");
+}
+
 TEST(Formation, TeamFilesLoad) {
   const std::string dir = source_dir() + "/team/formations";
   std::ifstream probe(dir + "/normal.conf");

@@ -5,6 +5,8 @@
 // types that can sustain the highest speed on their stamina to the midfielders, the next
 // fastest to the defenders, the goalie keeps type 0 -- each type at most pt_max times. The
 // server tells the players their types (change_player_type broadcast), so no message is needed.
+// It estimates the opponents' types from see_global (type_estimator.h) and tells its players
+// with a freeform message whenever the estimates changed and play is stopped.
 // In synch mode it answers (think) with (done).
 #include <array>
 #include <cstdint>
@@ -12,6 +14,7 @@
 #include <vector>
 
 #include "gliders/agent/percept.h"
+#include "gliders/agent/type_estimator.h"
 #include "gliders/core/client.h"
 #include "gliders/core/params.h"
 #include "gliders/core/player_type.h"
@@ -37,11 +40,17 @@ class CoachAgent : public Client {
   void on_datagram(std::string_view text, std::vector<std::string>& out) override;
   bool finished() const override { return finished_; }
 
+  const std::string& team_name() const { return cfg_.team; }
   Side side() const { return side_; }
   const GlobalState& last_see() const { return see_; }
   int errors() const { return errors_; }
   const std::vector<std::string>& error_texts() const { return error_texts_; }
   bool types_assigned() const { return assigned_; }
+  /// Estimated opponent types by unum (index 1..11; -1 unknown).
+  std::array<int, 12> opponent_types() const { return opponent_estimator_.estimates(types_); }
+  int opponent_type_messages() const { return type_messages_; }
+  const TypeEstimator& opponent_estimator() const { return opponent_estimator_; }
+  const std::vector<PlayerType>& player_types() const { return types_; }
 
  private:
   CoachConfig cfg_;
@@ -55,6 +64,10 @@ class CoachAgent : public Client {
   std::vector<std::string> error_texts_;
   std::string play_mode_ = "before_kick_off";
   std::array<int, 12> current_types_{};  ///< our players' types as the server announced them
+  TypeEstimator opponent_estimator_;
+  std::string sent_opponent_types_ = encode_opponent_types(std::array<int, 12>{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1});
+  int type_messages_ = 0;
+  void tell_opponent_types(std::vector<std::string>& out);
 };
 
 }  // namespace gliders::agent

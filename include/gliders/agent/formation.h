@@ -13,6 +13,9 @@
 //   * text v2:    "Formation DelaunayTriangulation 2" / "Begin Roles" ... "End Roles" /
 //                 "Begin Samples 2 N" / "----- k -----" / "Ball X Y" / "U X Y" x11 ... "End Samples"
 //   * static:     "Formation Static" / lines "U RoleName X Y"
+//   * JSON (librcsc 2023+): {"method": "DelaunayTriangulation" | "Static", "role": [{"number": U,
+//                 "name", "type": "G|DF|MF|FW", "pair"} x11], "data": [{"ball": {"x","y"},
+//                 "1": {"x","y"}, ..., "11": {...}}, ...]}; errors name the JSON path
 // '#' starts a comment line in all forms.
 #include <algorithm>
 #include <array>

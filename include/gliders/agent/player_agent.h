@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "gliders/agent/brain.h"
+#include "gliders/agent/think_time.h"
 #include "gliders/agent/world_model.h"
 #include "gliders/core/client.h"
 
@@ -36,6 +37,7 @@ struct AgentStats {
   std::int64_t thinks = 0;           ///< Brain::think calls
   std::int64_t think_ns_total = 0;   ///< wall time spent in Brain::think
   std::int64_t think_ns_max = 0;
+  DurationHistogram think_ns;        ///< per-think wall time (median, p99)
   std::int64_t errors = 0;           ///< (error ...) replies
   std::int64_t warnings = 0;
   std::int64_t parse_failures = 0;   ///< server messages we could not parse
@@ -54,6 +56,7 @@ class PlayerAgent : public Client {
 
   const WorldModel& world() const { return wm_; }
   const AgentStats& stats() const { return stats_; }
+  const std::string& team_name() const { return cfg_.team; }
   bool connected() const { return connected_; }
   bool synch_mode() const { return synch_; }
 

@@ -43,8 +43,19 @@ struct Scene {
   // helpers
   double kickable_area() const { return self_type.kickable_area(sp); }
   bool kickable() const { return ball.pos.dist(self.pos) <= kickable_area(); }
-  /// The type used to predict another player (tracked types are not known: default type).
-  const PlayerType& type_of(const PlayerObject&) const { return default_type; }
+  /// The world's type list (null: every other player has the default type). Not owned: a
+  /// Scene lives within one think.
+  const std::vector<PlayerType>* types = nullptr;
+  /// The type used to predict another player: teammates' from the server's change_player_type,
+  /// opponents' as our coach estimated them; the default type when unknown.
+  const PlayerType& type_of(const PlayerObject& p) const {
+    if (!types || p.type_id < 0) return default_type;
+    const auto id = static_cast<std::size_t>(p.type_id);
+    if (id < types->size() && (*types)[id].id == p.type_id) return (*types)[id];
+    for (const auto& t : *types)
+      if (t.id == p.type_id) return t;
+    return default_type;
+  }
 };
 
 /// Builds a Scene from the world model (types by id from the world's type list).

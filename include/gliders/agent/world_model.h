@@ -186,6 +186,8 @@ class WorldModel {
   const std::array<int, 12>& teammate_types() const { return teammate_types_; }
   /// Opponents whose type changed during the game (we only know "changed").
   const std::array<bool, 12>& opponent_type_changed() const { return opponent_type_changed_; }
+  /// Opponents' types by unum as our coach estimated them (index 1..11; -1 unknown).
+  const std::array<int, 12>& opponent_types() const { return opponent_types_; }
 
   /// Heard this cycle (cleared at every new cycle), in arrival order.
   const std::vector<HeardMessage>& heard() const { return heard_; }
@@ -240,6 +242,7 @@ class WorldModel {
   std::vector<PlayerObject> teammates_, opponents_;
   std::array<int, 12> teammate_types_{};
   std::array<bool, 12> opponent_type_changed_{};
+  std::array<int, 12> opponent_types_{};
   std::vector<HeardMessage> heard_;
 
   double offside_line_x_ = 0.0, defense_line_x_ = 0.0;

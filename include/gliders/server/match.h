@@ -4,7 +4,9 @@
 // clients' answers are fed back as the receive phase exactly as synch mode over UDP would do.
 // Deterministic: same seed + same clients -> byte-identical rcg and rcl.
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -23,6 +25,10 @@ struct MatchConfig {
   std::string log_date = "20260101000000-";  ///< fixed date of the file names (see StadiumOptions)
   std::string result_date = "202601010000";
   bool write_logs = true;
+  /// Measurement only (tests, bench; agents never see it): called after every think phase, before
+  /// the next step, with the simulator's state and the clients (in the order given); once more
+  /// with `finished` true after the game ended, before the clients are destroyed.
+  std::function<void(const sim::World&, std::span<const std::unique_ptr<Client>> clients, bool finished)> observe;
   /// Non-empty: the players write their decision debug stream there (MemberSpec::debug_dir).
   std::string debug_dir;
   /// Defaults for a match: synch mode, auto mode, logs into sp.game_log_dir/text_log_dir.
