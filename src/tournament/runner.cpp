@@ -16,6 +16,10 @@
 #include <sstream>
 #include <thread>
 
+#include "gliders/tournament/netgame.h"
+#include "gliders/tournament/process.h"
+#include "gliders/tournament/slurm.h"
+
 namespace gliders::tournament {
 
 namespace fs = std::filesystem;
@@ -31,6 +35,8 @@ std::map<std::string, std::string> TournamentConfig::identity() const {
   for (const auto& o : options) opts += (opts.empty() ? "" : " ") + o;
   m["options"] = opts;
   m["sprt"] = sprt ? fmt::format("{} {} {} {}", sprt->elo0, sprt->elo1, sprt->alpha, sprt->beta) : "none";
+  // Only when set, so that stores written before the option existed still resume.
+  if (!server_cmd.empty()) m["server"] = server_cmd;
   return m;
 }
 
@@ -71,14 +77,40 @@ TournamentResult evaluate(std::vector<GameRecord> games, const std::optional<Spr
   return r;
 }
 
-namespace {
+bool TournamentConfig::network() const { return !server_cmd.empty() || is_team_dir(team_a) || is_team_dir(team_b); }
 
-struct Running {
-  int index;
-  pid_t pid;
-  Clock::time_point start;
-  fs::path dir;
-};
+std::pair<std::string, std::string> play_names(const std::string& team_a, const std::string& team_b) {
+  std::string a = team_play_name(team_a), b = team_play_name(team_b);
+  if (a == b) {
+    if (b.size() > 13) b.resize(13);
+    b += "_b";
+  }
+  return {a, b};
+}
+
+std::vector<std::string> TournamentConfig::game_command(int index, const std::string& dir, int port) const {
+  const bool a_left = index % 2 == 0;
+  const std::string& left = a_left ? team_a : team_b;
+  const std::string& right = a_left ? team_b : team_a;
+  const std::string game_seed = std::to_string(seed + static_cast<std::uint64_t>(index));
+  std::vector<std::string> args;
+  if (network()) {
+    const auto [name_a, name_b] = play_names(team_a, team_b);
+    args = {exe, "tournament", "play-game", "--left", left, "--right", right, "--left-name", a_left ? name_a : name_b,
+            "--right-name", a_left ? name_b : name_a, "--seed", game_seed, "--out", dir, "--port", std::to_string(port)};
+    if (!server_cmd.empty()) {
+      args.push_back("--server");
+      args.push_back(server_cmd);
+    }
+  } else {
+    // One thread per game: the games themselves already run in parallel (--jobs).
+    args = {exe, "match", "--left", left, "--right", right, "--seed", game_seed, "--out", dir, "--threads", "1"};
+  }
+  for (const auto& o : options) args.push_back(o);
+  return args;
+}
+
+namespace {
 
 std::string read_file(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
@@ -94,64 +126,33 @@ std::string last_line(const std::string& text) {
   return nl == std::string::npos ? t : t.substr(nl + 1);
 }
 
-// Starts one game as `EXE match ...` with stdout/stderr into the game directory.
-Result<pid_t> spawn(const TournamentConfig& cfg, int index, const fs::path& dir) {
-  const bool a_left = index % 2 == 0;
-  std::vector<std::string> args = {cfg.exe,
-                                   "match",
-                                   "--left",
-                                   a_left ? cfg.team_a : cfg.team_b,
-                                   "--right",
-                                   a_left ? cfg.team_b : cfg.team_a,
-                                   "--seed",
-                                   std::to_string(cfg.seed + static_cast<std::uint64_t>(index)),
-                                   "--out",
-                                   dir.string()};
-  for (const auto& o : cfg.options) args.push_back(o);
-  std::vector<char*> argv;
-  for (auto& a : args) argv.push_back(a.data());
-  argv.push_back(nullptr);
-  const std::string out_path = (dir / "stdout.txt").string(), err_path = (dir / "stderr.txt").string();
-  const pid_t parent = getpid();
-  const pid_t pid = fork();
-  if (pid < 0) return fail("fork", 0, std::strerror(errno));
-  if (pid == 0) {
-    // The worker dies with the runner, so a killed runner leaves no game writing into its dir.
-    prctl(PR_SET_PDEATHSIG, SIGKILL);
-    if (getppid() != parent) _exit(127);
-    const int o = ::open(out_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    const int e = ::open(err_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-    if (o < 0 || e < 0) _exit(126);
-    dup2(o, 1);
-    dup2(e, 2);
-    const int devnull = ::open("/dev/null", O_RDONLY);
-    if (devnull >= 0) dup2(devnull, 0);
-    execv(argv[0], argv.data());
-    _exit(127);
-  }
-  return pid;
+fs::path game_dir(const TournamentConfig& cfg, int index) {
+  return fs::path(cfg.out) / "games" / fmt::format("game_{:04d}", index);
 }
 
-GameRecord finish(const TournamentConfig& cfg, const Running& r, int status, bool timed_out) {
+}  // namespace
+
+GameRecord game_record(const TournamentConfig& cfg, int index, const std::string& dir_s, const WorkerExit& how) {
+  const fs::path dir(dir_s);
   GameRecord g;
-  g.index = r.index;
-  g.seed = cfg.seed + static_cast<std::uint64_t>(r.index);
+  g.index = index;
+  g.seed = cfg.seed + static_cast<std::uint64_t>(index);
   g.team_a = cfg.team_a;
   g.team_b = cfg.team_b;
-  g.a_left = r.index % 2 == 0;
-  g.duration_s = std::chrono::duration<double>(Clock::now() - r.start).count();
-  const std::string out = read_file(r.dir / "stdout.txt");
-  const std::string err = read_file(r.dir / "stderr.txt");
-  if (timed_out) {
+  g.a_left = index % 2 == 0;
+  g.duration_s = how.duration_s;
+  const std::string out = read_file(dir / "stdout.txt");
+  const std::string err = read_file(dir / "stderr.txt");
+  if (how.timed_out) {
     g.reason = fmt::format("timeout after {:.0f} s (killed)", cfg.game_timeout_s);
     return g;
   }
-  if (WIFSIGNALED(status)) {
-    g.reason = fmt::format("worker killed by signal {} ({})", WTERMSIG(status), strsignal(WTERMSIG(status)));
+  if (how.signal) {
+    g.reason = fmt::format("worker killed by signal {} ({})", how.signal, strsignal(how.signal));
     return g;
   }
-  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) {
-    g.reason = fmt::format("worker exited with {}: {}", WIFEXITED(status) ? WEXITSTATUS(status) : -1, last_line(err));
+  if (how.exit_code != 0) {
+    g.reason = fmt::format("worker exited with {}: {}", how.exit_code, last_line(err));
     return g;
   }
   std::istringstream lines(out);
@@ -160,6 +161,8 @@ GameRecord finish(const TournamentConfig& cfg, const Running& r, int status, boo
   while (std::getline(lines, line)) {
     if (line.rfind("rcg: ", 0) == 0) g.rcg = line.substr(5);
     if (line.rfind("rcl: ", 0) == 0) g.rcl = line.substr(5);
+    // A network team that connected first got the left side although it was meant for the right.
+    if (line == "sides: swapped") g.a_left = !g.a_left;
   }
   auto score = parse_match_score(first);
   if (!score) {
@@ -172,11 +175,282 @@ GameRecord finish(const TournamentConfig& cfg, const Running& r, int status, boo
   return g;
 }
 
-void kill_and_reap(pid_t pid) {
-  kill(pid, SIGKILL);
-  int st = 0;
-  while (waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+namespace {
+
+// The state every executor shares: the store, the recorded games, the SPRT stop and progress.
+struct Book {
+  const TournamentConfig& cfg;
+  Store& store;
+  std::vector<GameRecord> games;
+  TournamentResult result;
+  bool stop = false;
+  int finished_now = 0;
+  Clock::time_point t0 = Clock::now();
+  const std::function<void(const Progress&)>& on_progress;
+
+  Result<void> record(const GameRecord& g) {
+    if (auto p = store.put(g); !p) return p;
+    games.push_back(g);
+    ++finished_now;
+    result = evaluate(games, cfg.sprt);
+    if (result.sprt && result.sprt->decision != SprtDecision::Continue) stop = true;
+    if (on_progress) {
+      Progress pr;
+      pr.done = static_cast<int>(games.size());
+      pr.total = cfg.games;
+      pr.summary = result.summary;
+      const double el = std::chrono::duration<double>(Clock::now() - t0).count();
+      pr.eta_s = el / finished_now * static_cast<double>(cfg.games - pr.done);
+      pr.last = &games.back();
+      on_progress(pr);
+    }
+    return {};
   }
+};
+
+struct Running {
+  int index;
+  int slot;
+  pid_t pid;
+  Clock::time_point start;
+  fs::path dir;
+};
+
+// The worker gets SIGTERM first (a network game then kills its server and teams), SIGKILL after.
+void stop_and_reap(pid_t pid) {
+  kill(pid, SIGTERM);
+  const auto t0 = Clock::now();
+  int st = 0;
+  while (!reap(pid, st)) {
+    if (Clock::now() - t0 > std::chrono::seconds(5)) {
+      kill(pid, SIGKILL);
+      while (waitpid(pid, &st, 0) < 0 && errno == EINTR) {
+      }
+      return;
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+}
+
+Result<void> run_local(Book& book, std::vector<int> pending) {
+  const TournamentConfig& cfg = book.cfg;
+  const int jobs = std::max(1, cfg.jobs);
+  std::vector<Running> running;
+  std::error_code ec;
+  auto stop_all = [&] {
+    for (auto& r : running) stop_and_reap(r.pid);
+    running.clear();
+  };
+  while (!book.stop && (!pending.empty() || !running.empty())) {
+    while (!book.stop && !pending.empty() && static_cast<int>(running.size()) < jobs) {
+      const int idx = pending.back();
+      pending.pop_back();
+      int slot = 0;
+      while (std::any_of(running.begin(), running.end(), [slot](const Running& r) { return r.slot == slot; })) ++slot;
+      const fs::path dir = game_dir(cfg, idx);
+      fs::remove_all(dir, ec);  // leftovers of a killed run
+      fs::create_directories(dir, ec);
+      SpawnOptions o;
+      o.stdout_path = (dir / "stdout.txt").string();
+      o.stderr_path = (dir / "stderr.txt").string();
+      o.new_session = false;
+      // The worker dies with the runner (a network worker cleans up its server and teams first),
+      // so a killed runner leaves no game writing into its dir.
+      o.death_signal = SIGTERM;
+      auto pid = spawn_process(cfg.game_command(idx, dir.string(), cfg.port_base + 3 * slot), o);
+      if (!pid) {
+        stop_all();
+        return tl::unexpected(pid.error());
+      }
+      running.push_back({idx, slot, *pid, Clock::now(), dir});
+    }
+    bool any = false;
+    for (std::size_t k = 0; k < running.size();) {
+      int st = 0;
+      const pid_t w = waitpid(running[k].pid, &st, WNOHANG);
+      const double elapsed = std::chrono::duration<double>(Clock::now() - running[k].start).count();
+      const bool timed_out = w == 0 && elapsed > cfg.game_timeout_s;
+      if (w == 0 && !timed_out) {
+        ++k;
+        continue;
+      }
+      if (timed_out) stop_and_reap(running[k].pid);
+      WorkerExit how;
+      how.timed_out = timed_out;
+      how.signal = !timed_out && WIFSIGNALED(st) ? WTERMSIG(st) : 0;
+      how.exit_code = WIFEXITED(st) ? WEXITSTATUS(st) : -1;
+      how.duration_s = elapsed;
+      const Running r = running[k];
+      running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
+      if (auto p = book.record(game_record(cfg, r.index, r.dir.string(), how)); !p) {
+        stop_all();
+        return p;
+      }
+      any = true;
+    }
+    if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  // SPRT stop: the games still running are not needed; they are not recorded.
+  if (!running.empty() || !pending.empty()) book.result.stopped_early = true;
+  stop_all();
+  return {};
+}
+
+// ---------------------------------------------------------------------------------- Slurm
+// out/slurm/jobs.txt: one line per submitted array, "JOBID idx idx ...", so that a rerun waits
+// for an array still in the queue instead of submitting its games again.
+
+std::string run_script(const TournamentConfig& cfg, int idx, const fs::path& dir) {
+  std::vector<std::string> cmd = cfg.game_command(idx, dir.string(), 0);
+  std::string line = fmt::format("timeout -k 5 {:.0f}", std::max(1.0, cfg.game_timeout_s));
+  for (std::size_t k = 0; k < cmd.size(); ++k) {
+    // Tasks sharing a node must not share a port block: the task id picks the first block.
+    const bool is_port = k > 0 && cmd[k - 1] == "--port" && cfg.network();
+    line.append(" ").append(is_port ? std::string("\"$PORT\"") : shell_quote(cmd[k]));
+  }
+  return fmt::format(
+      "#!/bin/sh\n# Game {0} of a gliders tournament (written by gliders tournament --slurm).\n"
+      "cd {1} || exit 1\nrm -f result.json\nPORT=$(({2} + 3 * (${{SLURM_ARRAY_TASK_ID:-0}} % 1000)))\n"
+      "start=$(date +%s.%N)\n{3} > stdout.txt 2> stderr.txt < /dev/null\nrc=$?\nend=$(date +%s.%N)\n"
+      "printf '{{\"exit\": %d, \"start\": %s, \"end\": %s}}\\n' \"$rc\" \"$start\" \"$end\" > result.json.tmp\n"
+      "mv result.json.tmp result.json\n",
+      idx, shell_quote(dir.string()), cfg.port_base, line);
+}
+
+// A finished task's record, or nullopt while its result.json is not there.
+std::optional<GameRecord> collect(const TournamentConfig& cfg, int idx) {
+  const fs::path dir = game_dir(cfg, idx);
+  std::error_code ec;
+  if (!fs::exists(dir / "result.json", ec)) return std::nullopt;
+  WorkerExit how;
+  auto r = parse_task_result(read_file(dir / "result.json"));
+  if (!r) {
+    GameRecord g = game_record(cfg, idx, dir.string(), how);
+    g.ok = false;
+    g.reason = "bad result.json: " + r.error().to_string();
+    return g;
+  }
+  how.duration_s = std::max(0.0, r->end - r->start);
+  // timeout(1): 124 when it stopped the game, 128+9 when it had to SIGKILL it.
+  how.timed_out = r->exit_code == 124 || r->exit_code == 137;
+  if (!how.timed_out && r->exit_code > 128) how.signal = r->exit_code - 128;
+  how.exit_code = r->exit_code;
+  return game_record(cfg, idx, dir.string(), how);
+}
+
+struct SlurmJob {
+  std::string id;
+  std::vector<int> games;
+};
+
+std::vector<SlurmJob> read_jobs(const fs::path& path) {
+  std::vector<SlurmJob> jobs;
+  std::ifstream in(path);
+  std::string line;
+  while (std::getline(in, line)) {
+    std::istringstream words(line);
+    SlurmJob j;
+    if (!(words >> j.id)) continue;
+    int idx = 0;
+    while (words >> idx) j.games.push_back(idx);
+    jobs.push_back(std::move(j));
+  }
+  return jobs;
+}
+
+Result<void> run_slurm(Book& book, std::vector<int> pending) {
+  const TournamentConfig& cfg = book.cfg;
+  const fs::path sdir = fs::absolute(fs::path(cfg.out) / "slurm");
+  std::error_code ec;
+  fs::create_directories(sdir, ec);
+  std::set<int> waiting(pending.begin(), pending.end());
+  // Results a killed runner did not record yet.
+  for (auto it = waiting.begin(); it != waiting.end();) {
+    if (auto g = collect(cfg, *it)) {
+      if (auto p = book.record(*g); !p) return p;
+      it = waiting.erase(it);
+    } else {
+      ++it;
+    }
+  }
+  std::vector<SlurmJob> alive;
+  std::set<int> in_queue;
+  for (auto& j : read_jobs(sdir / "jobs.txt")) {
+    bool wanted = false;
+    for (int i : j.games) wanted = wanted || waiting.count(i);
+    if (wanted && slurm_job_alive(j.id)) {
+      for (int i : j.games) in_queue.insert(i);
+      alive.push_back(std::move(j));
+    }
+  }
+  std::vector<int> submit;
+  for (int i : waiting)
+    if (!in_queue.count(i)) submit.push_back(i);
+  if (!book.stop && !submit.empty()) {
+    std::vector<std::string> scripts;
+    for (int idx : submit) {
+      // Absolute: the task starts in Slurm's working directory (on a shared file system).
+      const fs::path dir = fs::absolute(game_dir(cfg, idx));
+      fs::remove_all(dir, ec);
+      fs::create_directories(dir, ec);
+      const fs::path script = dir / "run.sh";
+      std::ofstream(script) << run_script(cfg, idx, dir);
+      scripts.push_back(script.string());
+    }
+    const fs::path array_script = sdir / fmt::format("array_{:04d}.sh", submit.front());
+    std::ofstream(array_script) << array_job_script(scripts);
+    auto id = sbatch_array(array_script.string(), static_cast<int>(submit.size()), sdir.string(), cfg.sbatch_args,
+                           cfg.game_timeout_s);
+    if (!id) return tl::unexpected(id.error());
+    std::string line = *id;
+    for (int i : submit) line += " " + std::to_string(i);
+    std::ofstream(sdir / "jobs.txt", std::ios::app) << line << "\n";
+    alive.push_back({*id, submit});
+  } else if (book.stop) {
+    for (int i : submit) waiting.erase(i);
+  }
+
+  auto last_queue_check = Clock::now();
+  while (!book.stop && !waiting.empty()) {
+    std::this_thread::sleep_for(std::chrono::duration<double>(cfg.slurm_poll_s));
+    for (auto it = waiting.begin(); it != waiting.end() && !book.stop;) {
+      if (auto g = collect(cfg, *it)) {
+        if (auto p = book.record(*g); !p) return p;
+        it = waiting.erase(it);
+      } else {
+        ++it;
+      }
+    }
+    if (Clock::now() - last_queue_check < std::chrono::seconds(2)) continue;
+    last_queue_check = Clock::now();
+    for (auto j = alive.begin(); j != alive.end();) {
+      if (slurm_job_alive(j->id)) {
+        ++j;
+        continue;
+      }
+      // The array has left the queue: a game still without result.json will never get one.
+      for (int i : j->games) {
+        if (!waiting.count(i)) continue;
+        GameRecord g;
+        if (auto done = collect(cfg, i)) {
+          g = *done;
+        } else {
+          g = game_record(cfg, i, game_dir(cfg, i).string(), WorkerExit{});
+          g.ok = false;
+          g.reason = fmt::format("slurm task of job {} ended without a result (see {}/{}_*.out)", j->id,
+                                 sdir.string(), j->id);
+        }
+        if (auto p = book.record(g); !p) return p;
+        waiting.erase(i);
+      }
+      j = alive.erase(j);
+    }
+  }
+  if (book.stop && !waiting.empty()) {
+    book.result.stopped_early = true;
+    for (auto& j : alive) scancel(j.id);
+  }
+  return {};
 }
 
 }  // namespace
@@ -192,76 +466,23 @@ Result<TournamentResult> run_tournament(const TournamentConfig& cfg,
   if (!store) return tl::unexpected(store.error());
   auto recorded = (*store)->games();
   if (!recorded) return tl::unexpected(recorded.error());
-  std::vector<GameRecord> games = std::move(*recorded);
+  Book book{cfg, **store, std::move(*recorded), {}, false, 0, Clock::now(), on_progress};
   std::set<int> done_idx;
-  for (const auto& g : games) done_idx.insert(g.index);
+  for (const auto& g : book.games) done_idx.insert(g.index);
   std::vector<int> pending;
   for (int i = cfg.games - 1; i >= 0; --i)
     if (!done_idx.count(i)) pending.push_back(i);  // back() is the lowest index
 
-  TournamentResult result = evaluate(games, cfg.sprt);
-  bool stop = result.sprt && result.sprt->decision != SprtDecision::Continue;
-  result.stopped_early = stop && !pending.empty();
+  book.result = evaluate(book.games, cfg.sprt);
+  book.stop = book.result.sprt && book.result.sprt->decision != SprtDecision::Continue;
+  book.result.stopped_early = book.stop && !pending.empty();
 
-  const auto t0 = Clock::now();
-  int finished_now = 0;
-  const int jobs = std::max(1, cfg.jobs);
-  std::vector<Running> running;
-  while (!stop && (!pending.empty() || !running.empty())) {
-    while (!stop && !pending.empty() && static_cast<int>(running.size()) < jobs) {
-      const int idx = pending.back();
-      pending.pop_back();
-      const fs::path dir = fs::path(cfg.out) / "games" / fmt::format("game_{:04d}", idx);
-      fs::remove_all(dir, ec);  // leftovers of a killed run
-      fs::create_directories(dir, ec);
-      auto pid = spawn(cfg, idx, dir);
-      if (!pid) {
-        for (auto& r : running) kill_and_reap(r.pid);
-        return tl::unexpected(pid.error());
-      }
-      running.push_back({idx, *pid, Clock::now(), dir});
-    }
-    bool any = false;
-    for (std::size_t k = 0; k < running.size();) {
-      int st = 0;
-      const pid_t w = waitpid(running[k].pid, &st, WNOHANG);
-      const bool timed_out =
-          w == 0 && std::chrono::duration<double>(Clock::now() - running[k].start).count() > cfg.game_timeout_s;
-      if (w == 0 && !timed_out) {
-        ++k;
-        continue;
-      }
-      if (timed_out) kill_and_reap(running[k].pid);
-      GameRecord g = finish(cfg, running[k], st, timed_out);
-      running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
-      if (auto p = (*store)->put(g); !p) {
-        for (auto& r : running) kill_and_reap(r.pid);
-        return tl::unexpected(p.error());
-      }
-      games.push_back(g);
-      ++finished_now;
-      any = true;
-      result = evaluate(games, cfg.sprt);
-      if (result.sprt && result.sprt->decision != SprtDecision::Continue) stop = true;
-      if (on_progress) {
-        Progress pr;
-        pr.done = static_cast<int>(games.size());
-        pr.total = cfg.games;
-        pr.summary = result.summary;
-        const double el = std::chrono::duration<double>(Clock::now() - t0).count();
-        pr.eta_s = el / finished_now * static_cast<double>(cfg.games - pr.done) / 1.0;
-        pr.last = &games.back();
-        on_progress(pr);
-      }
-    }
-    if (!any) std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  }
-  // SPRT stop: the games still running are not needed; they are not recorded.
-  if (!running.empty() || !pending.empty()) result.stopped_early = true;
-  for (auto& r : running) kill_and_reap(r.pid);
-  std::sort(games.begin(), games.end(), [](const GameRecord& a, const GameRecord& b) { return a.index < b.index; });
-  const bool early = result.stopped_early;
-  result = evaluate(games, cfg.sprt);
+  auto r = cfg.slurm ? run_slurm(book, std::move(pending)) : run_local(book, std::move(pending));
+  if (!r) return tl::unexpected(r.error());
+  std::sort(book.games.begin(), book.games.end(),
+            [](const GameRecord& a, const GameRecord& b) { return a.index < b.index; });
+  const bool early = book.result.stopped_early;
+  TournamentResult result = evaluate(book.games, cfg.sprt);
   result.stopped_early = early;
   return result;
 }
