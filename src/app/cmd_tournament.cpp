@@ -1,6 +1,9 @@
 // `gliders tournament --left A --right B --games N [--jobs J] [--seed S] [--out DIR] [--json]
-// [--sprt ELO0 ELO1 ALPHA BETA] [--game-timeout SEC] [server::x=y ...]`: N fast-mode games of A
-// against B in worker processes, results in DIR/results.sqlite (resumable), statistics at the end.
+// [--sprt ELO0 ELO1 ALPHA BETA] [--game-timeout SEC] [--server CMD] [--slurm] [server::x=y ...]`:
+// N games of A against B in worker processes (fast mode for built-in teams, synch mode over UDP
+// for team directories or an external server) or as a Slurm job array, results in
+// DIR/results.sqlite (resumable), statistics at the end.
+// `gliders tournament play-game ...` is the worker of one network game (netgame.h).
 #include <fmt/core.h>
 #include <unistd.h>
 
@@ -11,7 +14,11 @@
 #include <thread>
 #include <vector>
 
+#include <atomic>
+#include <csignal>
+
 #include "commands.h"
+#include "gliders/tournament/netgame.h"
 #include "gliders/tournament/report.h"
 #include "gliders/tournament/runner.h"
 #include "team_registry.h"
@@ -31,6 +38,48 @@ std::string self_exe() {
   return ec ? std::string() : p.string();
 }
 
+std::atomic<bool> g_game_stop{false};
+extern "C" void game_on_signal(int) { g_game_stop.store(true); }
+
+// `play-game`: one network game; prints the score line as `gliders match` does.
+void add_play_game(CLI::App& parent, std::shared_ptr<tournament::NetGameConfig> g) {
+  CLI::App* sub = parent.add_subcommand(
+      "play-game",
+      "(worker) Play one game over UDP in synch mode: start the server on a free port block, the left team, "
+      "then the right team; print 'LEFT SL - SR RIGHT', the log paths, and 'sides: swapped' if the right team "
+      "got the left side; kill every process of the game at the end or on SIGTERM.");
+  sub->add_option("--left", g->left, "left team: registry name or directory with start.sh")->required();
+  sub->add_option("--right", g->right, "right team")->required();
+  sub->add_option("--left-name", g->left_name, "name the left team plays under");
+  sub->add_option("--right-name", g->right_name, "name the right team plays under");
+  sub->add_option("--seed", g->seed, "our server's seed")->capture_default_str();
+  sub->add_option("--out", g->out, "game directory (logs, process output)")->required();
+  sub->add_option("--port", g->port, "first player port to try (P, P+1, P+2)")->capture_default_str();
+  sub->add_option("--server", g->server_cmd, "external server command line (default: gliders server)");
+  sub->add_option("--team-start-wait", g->team_start_wait_s, "seconds a start.sh may run before the next starts")
+      ->capture_default_str();
+  sub->add_option("options", g->options, "server::NAME=VALUE options for the server");
+}
+
+int play_game(tournament::NetGameConfig g) {
+  g.exe = self_exe();
+  if (g.left_name.empty()) g.left_name = tournament::team_play_name(g.left);
+  if (g.right_name.empty()) g.right_name = tournament::team_play_name(g.right);
+  if (g.left_name == g.right_name) g.right_name = tournament::play_names(g.left, g.right).second;
+  std::signal(SIGTERM, game_on_signal);
+  std::signal(SIGINT, game_on_signal);
+  auto r = tournament::play_net_game(g, &g_game_stop);
+  if (!r) {
+    fmt::print(stderr, "gliders tournament play-game: {}\n", r.error().to_string());
+    return 1;
+  }
+  fmt::print("{} {} - {} {}\n", r->left, r->score_l, r->score_r, r->right);
+  if (!r->rcg.empty()) fmt::print("rcg: {}\n", r->rcg);
+  if (!r->rcl.empty()) fmt::print("rcl: {}\n", r->rcl);
+  if (r->swapped) fmt::print("sides: swapped\n");
+  return 0;
+}
+
 std::string fmt_eta(double s) {
   if (s < 0) return "?";
   const long t = std::lround(s);
@@ -44,12 +93,17 @@ Run add_tournament(CLI::App& app) {
   cfg.jobs = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   CLI::App* sub = app.add_subcommand(
       "tournament",
-      "Play N fast-mode games of --left (team A) against --right (team B), alternating sides (even game: A on "
-      "the left), game i with seed S+i, in parallel worker processes. Results go to DIR/results.sqlite as each "
-      "game ends; rerunning the same command resumes. Statistics are from team A's view.");
-  sub->add_option("--left", cfg.team_a, "team A (registry name)")->required();
-  sub->add_option("--right", cfg.team_b, "team B (registry name)")->required();
-  sub->add_option("--games", cfg.games, "number of games")->required()->check(CLI::NonNegativeNumber);
+      "Play N games of --left (team A) against --right (team B), alternating sides (even game: A on "
+      "the left), game i with seed S+i, in parallel worker processes or as a Slurm job array (--slurm). Built-in "
+      "teams play in the in-process fast mode; a team directory with a start.sh (-h HOST -p PORT -t NAME) or an "
+      "external --server makes every game a synch-mode game over UDP on 127.0.0.1. Results go to "
+      "DIR/results.sqlite as each game ends; rerunning the same command resumes. Statistics are from team A's "
+      "view.");
+  auto game = std::make_shared<tournament::NetGameConfig>();
+  add_play_game(*sub, game);
+  sub->add_option("--left", cfg.team_a, "team A: registry name or directory with start.sh");
+  sub->add_option("--right", cfg.team_b, "team B: registry name or directory with start.sh");
+  sub->add_option("--games", cfg.games, "number of games")->check(CLI::NonNegativeNumber);
   sub->add_option("--jobs", cfg.jobs, "games at a time (default: number of cores)")->capture_default_str();
   sub->add_option("--seed", cfg.seed, "seed of game 0 (game i uses seed+i)")->capture_default_str();
   sub->add_option("--out", cfg.out, "output directory (results.sqlite, games/)")->capture_default_str();
@@ -57,17 +111,39 @@ Run add_tournament(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--sprt", args->sprt, "ELO0 ELO1 ALPHA BETA: stop early once the SPRT on W/D/L decides")
       ->expected(4);
+  sub->add_option("--server", cfg.server_cmd,
+                  "external server command line (e.g. rcssserver); gets server::port=P ... synch_mode=true "
+                  "auto_mode=true game_log_dir=GAMEDIR, the score is read from its rcg file name");
+  sub->add_option("--port-base", cfg.port_base, "network games: first UDP port (job slot k probes from base+3k)")
+      ->capture_default_str();
+  sub->add_flag("--slurm", cfg.slurm, "submit the games as a Slurm job array (sbatch) and collect the results");
+  sub->add_option("--sbatch-arg", cfg.sbatch_args, "extra sbatch option, e.g. --sbatch-arg=--partition=x (repeatable)")
+      ->allow_extra_args(false);
   sub->add_flag("--json", args->json, "print one JSON summary object on stdout at the end");
   sub->add_option("options", cfg.options, "server::NAME=VALUE / player::NAME=VALUE options for every game");
-  return [args]() -> int {
+  return [args, game, sub]() -> int {
+    if (sub->get_subcommand("play-game")->parsed()) return play_game(*game);
     auto& c = args->cfg;
+    if (c.team_a.empty() || c.team_b.empty() || sub->count("--games") == 0) {
+      fmt::print(stderr, "gliders tournament: --left, --right and --games are required\n");
+      return 2;
+    }
     const server::TeamRegistry reg = build_team_registry();
-    for (const auto* t : {&c.team_a, &c.team_b}) {
-      bool found = false;
+    for (std::string* t : {&c.team_a, &c.team_b}) {
+      bool found = tournament::is_team_dir(*t);
       for (const auto& e : reg.entries()) found = found || e.name == *t;
       if (!found) {
-        fmt::print(stderr, "gliders tournament: unknown team '{}' (see gliders match --list)\n", *t);
+        fmt::print(stderr,
+                   "gliders tournament: unknown team '{}': neither a built-in team (see gliders match --list) nor a "
+                   "directory with a start.sh\n",
+                   *t);
         return 2;
+      }
+      // A directory plays under its absolute path, so that the workers find it from any cwd.
+      if (tournament::is_team_dir(*t)) {
+        std::filesystem::path p = std::filesystem::absolute(*t).lexically_normal();
+        if (p.filename().empty()) p = p.parent_path();
+        *t = p.string();
       }
     }
     if (!args->sprt.empty()) c.sprt = tournament::SprtParams{args->sprt[0], args->sprt[1], args->sprt[2], args->sprt[3]};

@@ -2,7 +2,7 @@ if(NOT TARGET gliders_tournament)
   return()
 endif()
 find_package(SQLite3 REQUIRED)
-add_executable(gliders_tournament_tests test_stats.cpp test_store.cpp report_test.cpp)
+add_executable(gliders_tournament_tests test_stats.cpp test_store.cpp report_test.cpp test_netgame.cpp)
 target_link_libraries(gliders_tournament_tests PRIVATE gliders_tournament GTest::gtest_main gliders_warnings)
 gtest_discover_tests(gliders_tournament_tests PROPERTIES LABELS unit)
 
@@ -13,4 +13,14 @@ if(TARGET gliders)
   target_compile_definitions(gliders_tournament_e2e_tests PRIVATE GLIDERS_BIN="$<TARGET_FILE:gliders>")
   add_dependencies(gliders_tournament_e2e_tests gliders)
   gtest_discover_tests(gliders_tournament_e2e_tests PROPERTIES LABELS e2e TIMEOUT 300)
+  # Network games (team directory, --server) and the single-host Slurm cluster.
+  foreach(name net slurm)
+    add_executable(gliders_tournament_${name}_e2e_tests ${name}_e2e_test.cpp e2e_support.cpp)
+    target_link_libraries(gliders_tournament_${name}_e2e_tests PRIVATE SQLite::SQLite3 GTest::gtest_main
+                          gliders_warnings)
+    target_compile_definitions(gliders_tournament_${name}_e2e_tests PRIVATE GLIDERS_BIN="$<TARGET_FILE:gliders>"
+                               GLIDERS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+    add_dependencies(gliders_tournament_${name}_e2e_tests gliders)
+    gtest_discover_tests(gliders_tournament_${name}_e2e_tests PROPERTIES LABELS e2e TIMEOUT 120)
+  endforeach()
 endif()
