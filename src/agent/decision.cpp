@@ -2,6 +2,7 @@
 #include "gliders/agent/decision.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "gliders/agent/goalie.h"
@@ -221,7 +222,54 @@ Act BaseBrain::play_on(const Scene& s) {
   return without_ball(s);
 }
 
+namespace {
+
+TraceCandidate trace_candidate(const std::vector<ChainStep>& chain) {
+  TraceCandidate c;
+  const ActionCandidate& first = chain.front().action;
+  c.kind = std::string(action_kind_name(first.kind));
+  c.target = first.plan.target;
+  c.receiver = first.plan.receiver;
+  c.state = chain.back().state;  // the chain is rated against its last action's state
+  c.rating = chain.back().rating;
+  c.depth = static_cast<int>(chain.size());
+  return c;
+}
+
+/// The kick (or hold) that starts a chain.
+std::optional<Act> execute_first(const Scene& s, const ActionCandidate& a) {
+  if (a.kind == ActionKind::Hold) {
+    if (auto h = hold_ball(s)) return h->named("hold");
+    return std::nullopt;
+  }
+  return execute_plan(s, a.plan);
+}
+
+}  // namespace
+
 Act BaseBrain::with_ball(const Scene& s) {
+  const auto start = std::chrono::steady_clock::now();
+  TropismEvaluator tropism(cfg_.search.eval);
+  TacticsEvaluator tactics(cfg_.search.eval);
+  Evaluator& eval = cfg_.holder == HolderEvaluation::Tactics ? static_cast<Evaluator&>(tactics) : tropism;
+  const ChainResult r = search_chain(s, eval, cfg_.search);
+  trace_.cycle = s.cycle;
+  trace_.unum = s.self.unum;
+  trace_.role = "holder";
+  trace_.nodes = r.nodes;
+  trace_.states.assign(eval.states().begin(), eval.states().end());
+  for (const auto& alt : r.alternatives) trace_.top.push_back(trace_candidate(alt));
+  std::optional<Act> act;
+  if (!r.chain.empty()) {
+    trace_.chosen = trace_candidate(r.chain);
+    act = execute_first(s, r.chain.front().action);
+  }
+  trace_.think_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
+  if (act) return *act;
+  return with_ball_fallback(s);
+}
+
+Act BaseBrain::with_ball_fallback(const Scene& s) {
   if (auto sh = best_shoot(s))
     if (auto k = execute_plan(s, *sh)) return *k;
   std::optional<KickPlan> pass = best_pass(s);

@@ -1,4 +1,4 @@
-// Registration of the agent module's teams.
+// Registration of the agent module's teams: one policy (BaseBrain), four configurations.
 #include <memory>
 
 #include "gliders/agent/coach_agent.h"
@@ -9,25 +9,71 @@
 
 namespace gliders::agent {
 
+namespace {
+
+struct TeamChoice {
+  const char* name;
+  const char* description;
+  HolderEvaluation holder;
+  OffBallPositioning positioning;
+};
+
+constexpr TeamChoice kTeams[] = {
+    {"base", "agent2d-like: chain search rated by tropism (the goal), formation positioning",
+     HolderEvaluation::Tropism, OffBallPositioning::Formation},
+    {"gliders", "Gliders2012: chain search rated by action-dependent tactics, desirable-state positioning",
+     HolderEvaluation::Tactics, OffBallPositioning::DesirableStates},
+    {"gliders_holder", "ablation: tactics for the ball holder, formation positioning",
+     HolderEvaluation::Tactics, OffBallPositioning::Formation},
+    {"gliders_position", "ablation: tropism for the ball holder, desirable-state positioning",
+     HolderEvaluation::Tropism, OffBallPositioning::DesirableStates},
+};
+
+}  // namespace
+
+std::vector<std::string> team_names() {
+  std::vector<std::string> out;
+  for (const auto& t : kTeams) out.emplace_back(t.name);
+  return out;
+}
+
+std::optional<BaseConfig> team_config(std::string_view name) {
+  for (const auto& t : kTeams)
+    if (name == t.name) {
+      BaseConfig cfg;
+      cfg.holder = t.holder;
+      cfg.positioning = t.positioning;
+      return cfg;
+    }
+  return std::nullopt;
+}
+
 void register_teams(gliders::server::TeamRegistry& registry) {
-  gliders::server::TeamEntry base;
-  base.name = "base";
-  base.description = "Gliders runtime + world model with the base (agent2d-like) policy and coach";
-  base.make_player = [](const gliders::server::MemberSpec& m) -> std::unique_ptr<Client> {
-    PlayerConfig cfg;
-    cfg.team = m.team_name;
-    cfg.goalie = m.goalie;
-    cfg.version = m.version;
-    if (!m.debug_dir.empty()) cfg.on_trace = make_debug_file_sink(m.debug_dir);
-    return std::make_unique<PlayerAgent>(cfg, make_base_brain());
-  };
-  base.make_coach = [](const gliders::server::MemberSpec& m) -> std::unique_ptr<Client> {
-    CoachConfig cfg;
-    cfg.team = m.team_name;
-    cfg.version = m.version;
-    return std::make_unique<CoachAgent>(cfg);
-  };
-  registry.add(std::move(base));
+  for (const auto& t : kTeams) {
+    gliders::server::TeamEntry e;
+    e.name = t.name;
+    e.description = t.description;
+    BaseConfig cfg = *team_config(t.name);
+    // The registry's teams play in the in-process fast mode, which waits for every player:
+    // a slow decision cannot miss a cycle there, and a wall-time cap would make the games
+    // depend on the machine's load. The node budget alone limits the search.
+    cfg.search.time_budget_ms = 0.0;
+    e.make_player = [cfg](const gliders::server::MemberSpec& m) -> std::unique_ptr<Client> {
+      PlayerConfig pc;
+      pc.team = m.team_name;
+      pc.goalie = m.goalie;
+      pc.version = m.version;
+      if (!m.debug_dir.empty()) pc.on_trace = make_debug_file_sink(m.debug_dir);
+      return std::make_unique<PlayerAgent>(pc, make_base_brain(cfg));
+    };
+    e.make_coach = [](const gliders::server::MemberSpec& m) -> std::unique_ptr<Client> {
+      CoachConfig cc;
+      cc.team = m.team_name;
+      cc.version = m.version;
+      return std::make_unique<CoachAgent>(cc);
+    };
+    registry.add(std::move(e));
+  }
 }
 
 }  // namespace gliders::agent

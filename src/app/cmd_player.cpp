@@ -1,4 +1,4 @@
-// `gliders player --team NAME [--host H] [--port P] [--goalie] [--version V] [--policy base]
+// `gliders player --team NAME [--host H] [--port P] [--goalie] [--version V] [--policy base|gliders|...]
 //  [--reconnect UNUM] [--debug DIR]`: one player over UDP against an rcssserver-protocol server.
 #include <fmt/core.h>
 
@@ -11,6 +11,7 @@
 #include "gliders/agent/debug_stream.h"
 #include "gliders/agent/decision.h"
 #include "gliders/agent/player_agent.h"
+#include "gliders/agent/teams.h"
 #include "gliders/agent/udp_runner.h"
 
 namespace gliders::app {
@@ -39,7 +40,7 @@ Run add_player(CLI::App& app) {
   sub->add_option("--version", a->version, "protocol version (18 or 19)")->capture_default_str()
       ->check(CLI::IsMember({18.0, 19.0}));
   sub->add_option("--policy", a->policy, "decision policy")->capture_default_str()
-      ->check(CLI::IsMember({std::string("base")}));
+      ->check(CLI::IsMember(agent::team_names()));
   sub->add_option("--reconnect", a->reconnect, "reconnect as this uniform number instead of init");
   sub->add_option("--debug", a->debug_dir,
                   "write the decision debug stream (docs/debug-format.md) to DIR/<team>-<side>-<unum>.jsonl");
@@ -52,7 +53,7 @@ Run add_player(CLI::App& app) {
     cfg.reconnect_unum = a->reconnect;
     if (!a->debug_dir.empty())
       cfg.on_trace = agent::make_debug_file_sink(a->debug_dir, {.think_time = a->debug_think_time});
-    agent::PlayerAgent player(cfg, agent::make_base_brain());
+    agent::PlayerAgent player(cfg, agent::make_base_brain(*agent::team_config(a->policy)));
     std::signal(SIGINT, player_on_signal);
     std::signal(SIGTERM, player_on_signal);
     agent::UdpRunnerOptions opt;

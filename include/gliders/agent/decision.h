@@ -17,6 +17,7 @@
 #include <memory>
 
 #include "gliders/agent/brain.h"
+#include "gliders/agent/chain_search.h"
 #include "gliders/agent/formation.h"
 #include "gliders/agent/skills.h"
 
@@ -39,6 +40,7 @@ struct BaseConfig {
   bool view_control = true;
   HolderEvaluation holder = HolderEvaluation::Tropism;
   OffBallPositioning positioning = OffBallPositioning::Formation;
+  ChainSearchConfig search;  ///< the ball holder's chain search (rated by `holder`)
 };
 
 /// What the base policy remembers between cycles.
@@ -67,6 +69,7 @@ class BaseBrain : public Brain {
   void remember(const Scene& s);
   Act play_on(const Scene& s);
   Act with_ball(const Scene& s);
+  Act with_ball_fallback(const Scene& s);  ///< shoot, else pass, else dribble (nothing found)
   Act without_ball(const Scene& s);
   Act goalie(const Scene& s);
   Act position_by_formation(const Scene& s);
