@@ -128,7 +128,8 @@ void add_mobility_candidates(const Scene& s, Vec2 home, Vec2 from, const Positio
     points.push_back(home + Vec2::polar(def.ring_radius, 360.0 * k / def.ring_points));
   for (Vec2 p : points) {
     p = legal_point(s, p, def);
-    if (p.dist(home) > def.mobility_radius + 1e-9 || p.dist(from) < def.holder_min_dist) continue;
+    // a point that clamping moved onto home is home, not a second candidate
+    if (p.dist(home) < 1.0 || p.dist(home) > def.mobility_radius + 1e-9 || p.dist(from) < def.holder_min_dist) continue;
     PositionCandidate c;
     c.point = p;
     c.state = {Tactic::Mobility, p, receive_value(s, p, from, def)};
