@@ -402,9 +402,10 @@ Result<void> run_slurm(Book& book, std::vector<int> pending) {
     auto id = sbatch_array(array_script.string(), static_cast<int>(submit.size()), sdir.string(), cfg.sbatch_args,
                            cfg.game_timeout_s);
     if (!id) return tl::unexpected(id.error());
-    std::string line = *id;
-    for (int i : submit) line += " " + std::to_string(i);
-    std::ofstream(sdir / "jobs.txt", std::ios::app) << line << "\n";
+    std::ofstream jobs(sdir / "jobs.txt", std::ios::app);
+    jobs << *id;
+    for (int i : submit) jobs << ' ' << i;
+    jobs << '\n';
     alive.push_back({*id, submit});
   } else if (book.stop) {
     for (int i : submit) waiting.erase(i);

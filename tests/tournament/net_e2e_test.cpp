@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::vector<std::string> kShortGame = {"server::half_time=10", "server::nr_extra_halfs=0",
+const std::vector<std::string> kShortGame = {"server::half_time=5", "server::nr_extra_halfs=0",
                                              "server::penalty_shoot_outs=false"};
 
 fs::path make_team(const fs::path& parent, const std::string& name, const std::string& body) {
@@ -56,7 +56,7 @@ TEST(TournamentNetE2E, DirectoryTeamAgainstBuiltInTeamInSynchMode) {
   const fs::path team = make_team(f.dir, name,
                                   "exec /bin/sh '" GLIDERS_SOURCE_DIR "/team/start.sh' -b '" GLIDERS_BIN "' \"$@\"\n");
   std::vector<std::string> args = {GLIDERS_BIN, "tournament", "--left", team.string(), "--right", "base",
-                                   "--games", "2", "--jobs", "1", "--out", (f.dir / "t").string(), "--json",
+                                   "--games", "2", "--jobs", "2", "--out", (f.dir / "t").string(), "--json",
                                    "--game-timeout", "60", "--port-base", std::to_string(f.port)};
   args.insert(args.end(), kShortGame.begin(), kShortGame.end());
   const pid_t p = e2e::start(args, f.dir / "out.txt");
@@ -113,5 +113,27 @@ TEST(TournamentNetE2E, ExternalServerCommandAndATeamThatCannotStart) {
   EXPECT_EQ(r[0].status, "failed");
   EXPECT_NE(r[0].reason.find("no binary here"), std::string::npos) << r[0].reason;
   EXPECT_NE(r[0].reason.find("exit 3"), std::string::npos) << r[0].reason;
+  expect_nothing_left(f.dir, "base", f.port, 6);
+}
+
+TEST(TournamentNetE2E, TimedOutGameIsRecordedAndLeavesNoProcess) {
+  Fixture f("timeout");
+  ASSERT_GT(f.port, 0);
+  const std::string name = "to" + std::to_string(getpid() % 100000);
+  const fs::path team = make_team(f.dir, name,
+                                  "exec /bin/sh '" GLIDERS_SOURCE_DIR "/team/start.sh' -b '" GLIDERS_BIN "' \"$@\"\n");
+  // Full-length halves and a timeout that strikes while the game is being played.
+  const std::vector<std::string> args = {GLIDERS_BIN, "tournament", "--left", "base", "--right", team.string(),
+                                         "--games", "1", "--jobs", "1", "--out", (f.dir / "t").string(),
+                                         "--game-timeout", "10", "--port-base", std::to_string(f.port),
+                                         "server::half_time=300"};
+  const pid_t p = e2e::start(args, f.dir / "out.txt");
+  const int st = e2e::wait_bounded(p, std::chrono::seconds(40));
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << e2e::read_text(f.dir / "out.txt");
+  const auto r = e2e::rows(f.dir / "t" / "results.sqlite");
+  ASSERT_EQ(r.size(), 1u);
+  EXPECT_EQ(r[0].status, "failed");
+  EXPECT_NE(r[0].reason.find("timeout"), std::string::npos) << r[0].reason;
+  expect_nothing_left(f.dir, name, f.port, 6);
   expect_nothing_left(f.dir, "base", f.port, 6);
 }

@@ -173,7 +173,15 @@ TEST(Process, KillSessionTakesTheBackgroundedChildrenToo) {
   ASSERT_EQ(members.size(), 2u);
   kill_session(*pid);
   EXPECT_TRUE(session_members(*pid).empty());
-  for (pid_t p : members) EXPECT_NE(kill(p, 0), 0) << "pid " << p << " survived";
+  // Gone, or a zombie waiting for whoever adopted it (it was reparented when the script ended).
+  for (pid_t p : members) {
+    std::ifstream in("/proc/" + std::to_string(p) + "/stat");
+    std::string stat;
+    std::getline(in, stat);
+    const auto paren = stat.rfind(')');
+    const bool dead = stat.empty() || (paren != std::string::npos && paren + 2 < stat.size() && stat[paren + 2] == 'Z');
+    EXPECT_TRUE(dead) << "pid " << p << " survived: " << stat;
+  }
 }
 
 TEST(Process, PortProbeSeesABoundPort) {
