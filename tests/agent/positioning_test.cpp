@@ -10,6 +10,7 @@
 #include <set>
 #include <vector>
 
+#include "gliders/agent/decision.h"
 #include "gliders/core/rng.h"
 #include "skills_test_support.h"
 
@@ -254,6 +255,28 @@ TEST(Positioning, GoToPositionMovesTowardsTheChosenPoint) {
   const Act a = go_to_position(s, c);
   EXPECT_EQ(a.body, BodyCommand::Dash);
   EXPECT_EQ(a.label, "position_mobility");
+}
+
+TEST(Positioning, BaseBrainPositionsByDesirableStatesWhenConfigured) {
+  // a forward far from the ball while a teammate gets it: the brain positions itself
+  const Vec2 ball{0.0, 0.0};
+  const Formation& f = formations().offense;
+  auto ours = f.positions(ball);
+  ours[6] = {0.5, 0.0};  // unum 7 at the ball
+  const Vec2 home = ours[10];
+  ours[10] = home + Vec2{-12.0, 6.0};  // unum 11 away from home
+  const Scene s = team_scene(11, ours, {{30.0, -10.0}, {30.0, 10.0}}, ball);
+  BaseConfig cfg;
+  cfg.positioning = OffBallPositioning::DesirableStates;
+  BaseBrain brain(cfg);
+  const Act a = brain.decide(s);
+  EXPECT_EQ(a.label.rfind("position_", 0), 0u) << a.label;
+  ASSERT_NE(brain.trace(), nullptr);
+  EXPECT_EQ(brain.trace()->role, "position");
+  EXPECT_FALSE(brain.trace()->top.empty());
+
+  BaseBrain formation_brain;  // the default stays the formation positioning
+  EXPECT_EQ(formation_brain.decide(s).label, "formation");
 }
 
 }  // namespace
