@@ -35,7 +35,9 @@ Vec2 legal_point(const Scene& s, Vec2 p, const PositioningDef& def) {
   return p;
 }
 
-bool usable(const PlayerObject& o, const PositioningDef& def) { return o.pos_count <= def.max_pos_count; }
+bool usable(const PlayerObject& o, const PositioningDef& def) {
+  return o.pos_count <= def.max_pos_count && std::isfinite(o.pos.x) && std::isfinite(o.pos.y);
+}
 
 double nearest_opponent_dist(const Scene& s, Vec2 p, const PositioningDef& def) {
   double best = std::numeric_limits<double>::infinity();
@@ -236,7 +238,9 @@ PositionChoice choose_position(const Scene& s, const Formation& f, const Interce
                                const PositioningDef& def) {
   PositionChoice out;
   out.our_ball = table.our_ball();
-  const std::array<Vec2, 11> homes = f.positions(s.ball.pos);
+  // Formation::positions has no answer for a NaN ball: use the centre spot then
+  const bool ball_ok = std::isfinite(s.ball.pos.x) && std::isfinite(s.ball.pos.y);
+  const std::array<Vec2, 11> homes = f.positions(ball_ok ? s.ball.pos : Vec2{});
   const int unum = std::clamp(s.self.unum, 1, 11);
   const Vec2 home = legal_point(s, homes[static_cast<std::size_t>(unum - 1)], def);
   const Vec2 from = pass_origin(s, table);
@@ -253,6 +257,12 @@ PositionChoice choose_position(const Scene& s, const Formation& f, const Interce
     for (const MarkAssignment& a : assign_markers(s, homes, chaser_unum(s, table), def))
       if (a.unum == s.self.unum) add_control_candidates(s, a.opponent, home, def, out.candidates);
   }
+  // garbage in (a NaN estimate) must not break the sort: such candidates go, home stays (rated last)
+  std::erase_if(out.candidates, [](const PositionCandidate& c) {
+    return c.state.tactic != Tactic::Home && !(std::isfinite(c.point.x) && std::isfinite(c.point.y) && std::isfinite(c.rating));
+  });
+  for (auto& c : out.candidates)
+    if (!std::isfinite(c.rating)) c.rating = std::numeric_limits<double>::max();
   std::sort(out.candidates.begin(), out.candidates.end(), better);
   out.chosen = out.candidates.front();
   return out;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <array>
+#include <limits>
 #include <map>
 #include <set>
 #include <vector>
@@ -255,6 +256,19 @@ TEST(Positioning, GoToPositionMovesTowardsTheChosenPoint) {
   const Act a = go_to_position(s, c);
   EXPECT_EQ(a.body, BodyCommand::Dash);
   EXPECT_EQ(a.label, "position_mobility");
+}
+
+TEST(Positioning, NotANumberInTheSceneGivesHome) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  const Formation& f = formations().offense;
+  Scene s = team_scene(9, f.positions({0.0, 0.0}), {{5.0, 5.0}, {nan, 3.0}}, {0.0, 0.0});
+  s.self.pos = {nan, nan};
+  const PositionChoice c = choose_position(s, f, table_for(true, 6));
+  ASSERT_FALSE(c.candidates.empty());
+  EXPECT_EQ(c.chosen.state.tactic, Tactic::Home);
+  s.ball.pos = {nan, 0.0};
+  const PositionChoice d = choose_position(s, formations().defense, table_for(false, 6));
+  ASSERT_FALSE(d.candidates.empty());
 }
 
 TEST(Positioning, BaseBrainPositionsByDesirableStatesWhenConfigured) {
