@@ -102,7 +102,7 @@ TEST(TournamentNetE2E, ExternalServerCommandAndATeamThatCannotStart) {
 
   // A team whose start.sh fails: the game is recorded failed with the reason, nothing is left.
   const fs::path broken = make_team(f.dir, "broken", "echo 'no binary here' >&2\nexit 3\n");
-  args = {GLIDERS_BIN, "tournament", "--left", "base", "--right", broken.string(), "--games", "1", "--jobs", "1",
+  args = {GLIDERS_BIN, "tournament", "--left", broken.string(), "--right", "base", "--games", "1", "--jobs", "1",
           "--out", (f.dir / "b").string(), "--game-timeout", "60", "--port-base", std::to_string(f.port)};
   args.insert(args.end(), kShortGame.begin(), kShortGame.end());
   p = e2e::start(args, f.dir / "out2.txt");

@@ -160,4 +160,29 @@ TEST(TournamentSlurmE2E, JobArrayGamesLandInTheStore) {
   int lines = 0;
   for (std::string l; std::getline(jobs, l);) ++lines;
   EXPECT_EQ(lines, 1) << "the rerun submitted again";
+
+  // Network games as tasks: a team directory against a built-in team, each task on its own ports.
+  const std::string name = "sl" + std::to_string(getpid() % 100000);
+  const fs::path team = cluster.dir / name;
+  fs::create_directories(team);
+  std::ofstream(team / "start.sh") << "#!/bin/sh\nexec /bin/sh '" GLIDERS_SOURCE_DIR "/team/start.sh' -b '" GLIDERS_BIN
+                                      "' \"$@\"\n";
+  const int port = e2e::free_ports(22000 + static_cast<int>(getpid() % 300) * 30, 12, false);
+  const fs::path net = cluster.dir / "net";
+  p = e2e::start({GLIDERS_BIN, "tournament", "--left", team.string(), "--right", "base", "--games", "2", "--out",
+                  net.string(), "--slurm", "--game-timeout", "40", "--port-base", std::to_string(port),
+                  "server::half_time=5", "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false"},
+                 cluster.dir / "net.txt");
+  st = e2e::wait_bounded(p, std::chrono::seconds(45));
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << e2e::read_text(cluster.dir / "net.txt");
+  const auto n = e2e::rows(net / "results.sqlite");
+  ASSERT_EQ(n.size(), 2u) << e2e::read_text(cluster.dir / "net.txt");
+  for (int i = 0; i < 2; ++i) {
+    EXPECT_EQ(n[i].status, "ok") << "game " << i << ": " << n[i].reason;
+    EXPECT_EQ(n[i].a_left, i == 0 ? 1 : 0);
+    EXPECT_NE(fs::path(n[i].rcg).filename().string().find(name + "_" + std::to_string(n[i].score_a)),
+              std::string::npos)
+        << n[i].rcg;
+  }
+  EXPECT_TRUE(e2e::processes_with("--team " + name + " ").empty()) << "a player of the directory team is left";
 }
