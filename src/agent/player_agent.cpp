@@ -1,11 +1,22 @@
 // PlayerAgent: connection, parameter intake and the per-cycle decision timing.
 #include "gliders/agent/player_agent.h"
 
+#include <time.h>
+
 #include <chrono>
 
 #include <fmt/format.h>
 
 namespace gliders::agent {
+
+namespace {
+// CPU time of the calling thread: think-time figures that a loaded machine does not inflate.
+std::int64_t thread_cpu_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<std::int64_t>(ts.tv_sec) * 1000000000 + ts.tv_nsec;
+}
+}  // namespace
 
 PlayerAgent::PlayerAgent(PlayerConfig cfg, std::unique_ptr<Brain> brain)
     : cfg_(std::move(cfg)), brain_(std::move(brain)) {}
@@ -99,6 +110,7 @@ void PlayerAgent::decide(std::vector<std::string>& out, bool with_done) {
   CommandSet cmds;
   if (wm_.cycle() >= 0 && connected_) {
     const auto t0 = std::chrono::steady_clock::now();
+    const std::int64_t cpu0 = thread_cpu_ns();
     brain_->think(wm_, cmds);
     const auto ns = std::chrono::duration_cast<std::chrono::nanoseconds>(
                         std::chrono::steady_clock::now() - t0).count();
@@ -106,6 +118,7 @@ void PlayerAgent::decide(std::vector<std::string>& out, bool with_done) {
     stats_.think_ns_total += ns;
     stats_.think_ns_max = std::max<std::int64_t>(stats_.think_ns_max, ns);
     stats_.think_ns.add(ns);
+    stats_.think_cpu_ns.add(thread_cpu_ns() - cpu0);
     if (cfg_.on_trace)
       if (const DecisionTrace* t = brain_->trace(); t && t->cycle >= 0 && t->cycle == wm_.cycle()) cfg_.on_trace(*t, wm_);
   }

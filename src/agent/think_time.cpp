@@ -77,6 +77,7 @@ std::vector<TeamAgentStats> team_agent_stats(std::span<const std::unique_ptr<Cli
       const AgentStats& s = p->stats();
       ++t.players;
       t.think_ns.merge(s.think_ns);
+      t.think_cpu_ns.merge(s.think_cpu_ns);
       t.errors += s.errors;
       t.warnings += s.warnings;
       t.parse_failures += s.parse_failures;

@@ -13,7 +13,6 @@ constexpr double kMinStep = 0.15;
 constexpr double kMaxStep = 1.6;
 // The median must be this close to one type's decay, and clearly closer than to the next.
 constexpr double kDecayTolerance = 0.004;
-constexpr char kDigits[] = "0123456789abcdefghijklmnopqrstuvwxyz";
 
 double median(std::vector<double> v) {
   const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
@@ -89,25 +88,26 @@ std::array<int, 12> TypeEstimator::estimates(const std::vector<PlayerType>& type
 }
 
 std::string encode_opponent_types(const std::array<int, 12>& types) {
-  std::string s = "ot";
+  std::string s = "(pt ";
   for (int u = 1; u <= 11; ++u) {
     const int t = types[static_cast<std::size_t>(u)];
-    s += t >= 0 && t < 36 ? kDigits[t] : '-';
+    s += t >= 0 && t < 26 ? static_cast<char>('A' + t) : '-';
   }
-  return s;
+  return s + ")";
 }
 
 std::optional<std::array<int, 12>> decode_opponent_types(std::string_view message) {
-  const auto p = message.find("\"ot");
-  if (p == std::string_view::npos || p + 3 + 11 + 1 > message.size() || message[p + 3 + 11] != '"') return std::nullopt;
+  constexpr std::string_view kHead = "(pt ";
+  const auto p = message.find(kHead);
+  const std::size_t body = p + kHead.size();
+  if (p == std::string_view::npos || body + 11 >= message.size() || message[body + 11] != ')') return std::nullopt;
   std::array<int, 12> out{};
   out.fill(-1);
   for (int u = 1; u <= 11; ++u) {
-    const char c = message[p + 2 + static_cast<std::size_t>(u)];
+    const char c = message[body + static_cast<std::size_t>(u - 1)];
     if (c == '-') continue;
-    const char* d = std::find(kDigits, kDigits + 36, c);
-    if (d == kDigits + 36) return std::nullopt;
-    out[static_cast<std::size_t>(u)] = static_cast<int>(d - kDigits);
+    if (c < 'A' || c > 'Z') return std::nullopt;
+    out[static_cast<std::size_t>(u)] = c - 'A';
   }
   return out;
 }

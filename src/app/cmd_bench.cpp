@@ -75,7 +75,10 @@ void merge_team_stats(std::vector<agent::TeamAgentStats>& into, const std::vecto
   for (const auto& t : game) {
     auto it = std::find_if(into.begin(), into.end(), [&](const auto& x) { return x.team == t.team; });
     if (it == into.end()) into.push_back(t);
-    else it->think_ns.merge(t.think_ns);
+    else {
+      it->think_ns.merge(t.think_ns);
+      it->think_cpu_ns.merge(t.think_cpu_ns);
+    }
   }
 }
 
@@ -187,10 +190,13 @@ Run add_bench(CLI::App& app) {
     md += fmt::format("| its rcg input | {:.1f} MB plain, {:.1f} MB gzipped | | |\n", plain_bytes / 1e6, input.size() / 1e6);
     md += fmt::format("| conversion time (read gzipped rcg + encode) | {:.2f} s | | |\n", convert_seconds);
     md += fmt::format("| peak memory after the match(es) | {:.0f} MB | | |\n", rss_after_matches / 1024.0);
-    for (const auto& t : think_stats)
-      md += fmt::format("| think time per player-cycle, {} ({} thinks): median / p99 / max | {:.3f} / {:.3f} / {:.3f} ms | 100 ms cycle | |\n",
+    for (const auto& t : think_stats) {
+      md += fmt::format("| think time per player-cycle, {} ({} thinks): median / p99 / max, wall | {:.3f} / {:.3f} / {:.3f} ms | 100 ms cycle | |\n",
                         t.team, t.think_ns.count(), t.think_ns.quantile_ns(0.5) / 1e6, t.think_ns.quantile_ns(0.99) / 1e6,
                         t.think_ns.max_ns() / 1e6);
+      md += fmt::format("| the same, CPU time of the thinking thread | {:.3f} / {:.3f} / {:.3f} ms | | |\n",
+                        t.think_cpu_ns.quantile_ns(0.5) / 1e6, t.think_cpu_ns.quantile_ns(0.99) / 1e6, t.think_cpu_ns.max_ns() / 1e6);
+    }
 
     fmt::print("{}", md);
     for (const auto& s : scores) fmt::print("match: {}\n", s);

@@ -73,8 +73,9 @@ Run add_match(CLI::App& app) {
       return 1;
     }
     for (const auto& t : think_stats)
-      fmt::print(stderr, "think time {}: median {:.3f} p99 {:.3f} max {:.3f} ms per player-cycle; {} errors, {} warnings\n",
+      fmt::print(stderr, "think time {}: median {:.3f} p99 {:.3f} max {:.3f} ms per player-cycle (CPU: {:.3f} / {:.3f} / {:.3f}); {} errors, {} warnings\n",
                  t.team, t.think_ns.quantile_ns(0.5) / 1e6, t.think_ns.quantile_ns(0.99) / 1e6, t.think_ns.max_ns() / 1e6,
+                 t.think_cpu_ns.quantile_ns(0.5) / 1e6, t.think_cpu_ns.quantile_ns(0.99) / 1e6, t.think_cpu_ns.max_ns() / 1e6,
                  t.errors + t.coach_errors, t.warnings);
     fmt::print("{} {} - {} {}\n", r->team_l, r->score_l, r->score_r, r->team_r);
     if (!r->logs.rcg.empty()) fmt::print("rcg: {}\n", r->logs.rcg);

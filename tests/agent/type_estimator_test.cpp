@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "gliders/agent/type_estimator.h"
+#include "gliders/agent/world_model.h"
 #include "gliders/core/params.h"
 #include "gliders/core/rng.h"
 
@@ -75,14 +76,43 @@ TEST(TypeEstimator, FreeformCodecRoundTrips) {
   t[2] = 17;
   t[11] = 9;
   const std::string text = encode_opponent_types(t);
-  EXPECT_EQ(text, "ot0h--------9");
+  EXPECT_EQ(text, "(pt AR--------J)");
   auto back = decode_opponent_types("(freeform \"" + text + "\")");
   ASSERT_TRUE(back.has_value());
   EXPECT_EQ(*back, t);
+  // as a helios-base coach sends it (fixture transcript, player07 at cycle 248)
+  auto helios = decode_opponent_types("(freeform \"(pt ---K-----F-)\")");
+  ASSERT_TRUE(helios.has_value());
+  EXPECT_EQ((*helios)[4], 10);
+  EXPECT_EQ((*helios)[10], 5);
+  EXPECT_EQ((*helios)[1], -1);
   EXPECT_FALSE(decode_opponent_types("(freeform \"hello\")").has_value());
-  EXPECT_FALSE(decode_opponent_types("(freeform \"ot0h\")").has_value());
-  EXPECT_FALSE(decode_opponent_types("(freeform \"ot0h-----!--9\")").has_value());
+  EXPECT_FALSE(decode_opponent_types("(freeform \"(pt AR)\")").has_value());
+  EXPECT_FALSE(decode_opponent_types("(freeform \"(pt AR---!----J)\")").has_value());
+  EXPECT_FALSE(decode_opponent_types("(pt AR--------J").has_value());
   EXPECT_FALSE(decode_opponent_types("").has_value());
+}
+
+// Players take the estimates from their own coach only, and forget one when the server says
+// that opponent changed type.
+TEST(TypeEstimator, WorldModelTakesTheOwnCoachsEstimates) {
+  WorldModel wm;
+  wm.set_identity(Side::Right, 5, false, "us");
+  Hear h;
+  h.sender = HearSender::OnlineCoach;
+  h.coach_side = Side::Left;  // the other team's coach
+  h.message = "(freeform \"(pt ---K-----F-)\")";
+  wm.update_hear(h);
+  EXPECT_EQ(wm.opponent_types()[4], -1);
+  h.coach_side = Side::Right;
+  wm.update_hear(h);
+  EXPECT_EQ(wm.opponent_types()[4], 10);
+  EXPECT_EQ(wm.opponent_types()[10], 5);
+  ChangePlayerType c;
+  c.unum = 4;  // opponent: no type given
+  wm.on_change_player_type(c);
+  EXPECT_EQ(wm.opponent_types()[4], -1);
+  EXPECT_EQ(wm.opponent_types()[10], 5);
 }
 
 }  // namespace

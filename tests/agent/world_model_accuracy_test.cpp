@@ -28,7 +28,7 @@ struct Stats {
 };
 
 struct Errors {
-  Stats self_pos, self_body, ball_pos, ball_vel, mates, opps, ball_seen, ball_near;
+  Stats self_pos, self_body, ball_pos, ball_vel, ball_vel_seen, mates, opps, ball_seen, ball_near;
   int players_near = 0, players_tracked = 0;
 };
 
@@ -64,6 +64,7 @@ Errors measure() {
         if (w.ball().pos_count == 0) e.ball_seen.v.push_back(w.ball().pos.dist(bp));
         if (bp.dist(true_pos) < 20.0) e.ball_near.v.push_back(w.ball().pos.dist(bp));
         if (w.ball().vel_count < 10) e.ball_vel.v.push_back(w.ball().vel.dist(bv));
+        if (w.ball().vel_count == 0) e.ball_vel_seen.v.push_back(w.ball().vel.dist(bv));
       }
       for (int s = 0; s < 2; ++s)
         for (int u = 1; u <= 11; ++u) {
@@ -96,6 +97,8 @@ TEST(WorldModelAccuracy, AgainstTheGameLog) {
   std::printf("ball pos, seen this cycle: median %.3f p95 %.3f m (n=%zu)\n", e.ball_seen.q(0.5), e.ball_seen.q(0.95), e.ball_seen.v.size());
   std::printf("ball pos, ball within 20 m: median %.3f p95 %.3f m (n=%zu)\n", e.ball_near.q(0.5), e.ball_near.q(0.95), e.ball_near.v.size());
   std::printf("ball vel   median %.3f p95 %.3f m/cycle (n=%zu)\n", e.ball_vel.q(0.5), e.ball_vel.q(0.95), e.ball_vel.v.size());
+  std::printf("ball vel, seen this cycle: median %.3f p95 %.3f m/cycle (n=%zu)\n", e.ball_vel_seen.q(0.5),
+              e.ball_vel_seen.q(0.95), e.ball_vel_seen.v.size());
   std::printf("teammates  median %.3f p95 %.3f m (n=%zu, within 20 m)\n", e.mates.q(0.5), e.mates.q(0.95), e.mates.v.size());
   std::printf("opponents  median %.3f p95 %.3f m (n=%zu, within 20 m)\n", e.opps.q(0.5), e.opps.q(0.95), e.opps.v.size());
   std::printf("players within 20 m tracked (count < 10): %d of %d\n", e.players_tracked, e.players_near);
@@ -106,6 +109,11 @@ TEST(WorldModelAccuracy, AgainstTheGameLog) {
   EXPECT_LT(e.ball_pos.q(0.5), 1.0);
   EXPECT_LT(e.ball_pos.q(0.95), 4.0);
   EXPECT_LT(e.ball_vel.q(0.5), 0.3);
+  EXPECT_LT(e.ball_vel.q(0.95), 2.5);
+  EXPECT_LT(e.ball_vel_seen.q(0.5), 0.15);
+  EXPECT_LT(e.ball_vel_seen.q(0.95), 0.5);
+  EXPECT_LT(e.mates.q(0.95), 5.0);
+  EXPECT_LT(e.opps.q(0.95), 5.0);
   EXPECT_LT(e.mates.q(0.5), 1.5);
   EXPECT_LT(e.opps.q(0.5), 1.5);
   EXPECT_GT(e.players_tracked, e.players_near / 2);

@@ -38,6 +38,7 @@ struct AgentStats {
   std::int64_t think_ns_total = 0;   ///< wall time spent in Brain::think
   std::int64_t think_ns_max = 0;
   DurationHistogram think_ns;        ///< per-think wall time (median, p99)
+  DurationHistogram think_cpu_ns;    ///< per-think CPU time of the thinking thread (load-independent)
   std::int64_t errors = 0;           ///< (error ...) replies
   std::int64_t warnings = 0;
   std::int64_t parse_failures = 0;   ///< server messages we could not parse

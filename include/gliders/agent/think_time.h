@@ -39,7 +39,8 @@ class DurationHistogram {
 struct TeamAgentStats {
   std::string team;
   int players = 0, coaches = 0;
-  DurationHistogram think_ns;         ///< every player's per-cycle Brain::think time
+  DurationHistogram think_ns;         ///< every player's per-cycle Brain::think time (wall)
+  DurationHistogram think_cpu_ns;     ///< the same in CPU time of the thinking thread
   std::int64_t errors = 0, warnings = 0, parse_failures = 0;  ///< players' server replies
   std::int64_t coach_errors = 0;
   std::vector<std::string> first_errors;  ///< up to 10, "team unum: text"

@@ -8,8 +8,9 @@
 // the observed top speed must also be reachable by it (player_speed_max). Collisions, tackles
 // and moves break the relation for a cycle: the median ignores them.
 //
-// The coach tells its players with a freeform message (only allowed outside play_on):
-// "ot" + 11 characters, the type of opponent 1..11 in base 36 or '-' for unknown.
+// The coach tells its players with a freeform message (only allowed outside play_on) in
+// agent2d's form, so helios-base coaches and players understand it too: "(pt " + 11
+// characters + ")", the type of opponent 1..11 as 'A' + id, or '-' for unknown.
 #include <array>
 #include <optional>
 #include <string>
@@ -46,9 +47,9 @@ class TypeEstimator {
   std::array<Track, 12> tracks_{};
 };
 
-/// The coach's freeform text for estimated types (index 1..11, -1 unknown): "ot" + 11 chars.
+/// The coach's freeform text for estimated types (index 1..11, -1 unknown): "(pt ABC-...)".
 std::string encode_opponent_types(const std::array<int, 12>& types);
-/// Finds an opponent-types item in a heard coach message (e.g. `(freeform "ot01-...")`).
+/// Finds an opponent-types item in a heard coach message (e.g. `(freeform "(pt ---K-----F-)")`).
 std::optional<std::array<int, 12>> decode_opponent_types(std::string_view message);
 
 }  // namespace gliders::agent
