@@ -1,10 +1,12 @@
 // Decision time of the ball holder: BaseBrain::decide (chain search + kick) on seeded
 // match-like scenes -- both teams at their formation positions for a random ball, with noise,
-// self at the ball. Reports the per-decision p50 / p99 / max besides the mean.
+// self at the ball. Reports the per-decision p50 / p99 / max (wall and this thread's CPU time)
+// besides the mean.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <vector>
 
 #include "gliders/agent/decision.h"
@@ -25,6 +27,13 @@ PlayerObject seen(Team team, int unum, Vec2 pos, double body) {
   p.body = body;
   p.pos_count = p.vel_count = p.body_count = 0;
   return p;
+}
+
+/// This thread's CPU time: the per-decision cost without the other processes of a loaded machine.
+double thread_cpu_us() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) * 1e6 + static_cast<double>(ts.tv_nsec) / 1e3;
 }
 
 Vec2 clamp_to_pitch(Vec2 p) { return {std::clamp(p.x, -51.0, 51.0), std::clamp(p.y, -33.0, 33.0)}; }
@@ -72,28 +81,37 @@ Scene holder_scene(Rng& rng, const FormationSet& f) {
 void holder_decision(benchmark::State& state, const char* team, int depth) {
   BaseConfig cfg = *team_config(team);
   cfg.search.max_depth = depth;
+  cfg.search.time_budget_ms = 0.0;  // the whole search (as in fast mode), whatever the load
   const FormationSet f = FormationSet::builtin();
   Rng rng = Rng::derive(7, "decision_bench");
   std::vector<Scene> scenes;
   for (int i = 0; i < 256; ++i) scenes.push_back(holder_scene(rng, f));
-  std::vector<double> us;
+  std::vector<double> us, cpu;
   std::size_t i = 0;
   double nodes = 0.0;
   for (auto _ : state) {
     BaseBrain brain(cfg);
+    const double c0 = thread_cpu_us();
     const auto t0 = std::chrono::steady_clock::now();
     Act a = brain.decide(scenes[i % scenes.size()]);
     const auto t1 = std::chrono::steady_clock::now();
+    cpu.push_back(thread_cpu_us() - c0);
     benchmark::DoNotOptimize(a);
     us.push_back(std::chrono::duration<double, std::micro>(t1 - t0).count());
     nodes += brain.trace() ? brain.trace()->nodes : 0;
     ++i;
   }
   std::sort(us.begin(), us.end());
-  const auto pct = [&](double p) { return us[std::min(us.size() - 1, static_cast<std::size_t>(p * static_cast<double>(us.size())))]; };
-  state.counters["p50_us"] = pct(0.50);
-  state.counters["p99_us"] = pct(0.99);
+  std::sort(cpu.begin(), cpu.end());
+  const auto pct = [](const std::vector<double>& v, double p) {
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(p * static_cast<double>(v.size())))];
+  };
+  state.counters["p50_us"] = pct(us, 0.50);
+  state.counters["p99_us"] = pct(us, 0.99);
   state.counters["max_us"] = us.back();
+  state.counters["cpu_p50_us"] = pct(cpu, 0.50);
+  state.counters["cpu_p99_us"] = pct(cpu, 0.99);
+  state.counters["cpu_max_us"] = cpu.back();
   state.counters["nodes"] = nodes / static_cast<double>(us.size());
 }
 
