@@ -7,11 +7,13 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <algorithm>
 #include <chrono>
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "commands.h"
@@ -35,6 +37,7 @@ struct BenchArgs {
   std::string team = "base";
   std::uint64_t seed = 1;
   int games = 1;
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   std::string fixture;
   std::string markdown;
   std::string out;
@@ -94,6 +97,9 @@ Run add_bench(CLI::App& app) {
   sub->add_option("--seed", args->seed, "seed of the first match")->capture_default_str();
   sub->add_option("--games", args->games, "fast-mode matches to play (seeds seed, seed+1, ...)")
       ->capture_default_str();
+  sub->add_option("--threads", args->threads, "threads the clients think on within a phase (default: the cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   sub->add_option("--fixture", args->fixture, "full-match rcg[.gz] to convert (default: the noise-free fixture)");
   sub->add_option("--markdown", args->markdown, "also write the table as Markdown to this file");
   sub->add_option("--out", args->out, "directory for the match logs (default: a temporary directory)");
@@ -118,6 +124,7 @@ Run add_bench(CLI::App& app) {
     for (int g = 0; g < args->games; ++g) {
       server::MatchConfig cfg = server::MatchConfig::defaults();
       cfg.seed = args->seed + static_cast<std::uint64_t>(g);
+      cfg.threads = args->threads;
       // As the reference match (and the fixtures): regular time only, no extra halves or
       // penalty shoot-out after a draw.
       cfg.sp.nr_extra_halfs = 0;
@@ -178,10 +185,10 @@ Run add_bench(CLI::App& app) {
 
     std::string md;
     md += fmt::format("| figure | Gliders | reference | ratio |\n|---|---|---|---|\n");
-    md += fmt::format("| full match, fast mode ({} vs {}, {} game(s), {} steps each) | {:.2f} s | {:.0f} s (rcssserver 19 synch mode, agent2d vs agent2d) | {:.1f}x faster |\n",
-                      args->team, args->team, args->games, steps / args->games, per_match,
+    md += fmt::format("| full match, fast mode ({} vs {}, {} game(s), {} steps each, {} thread(s)) | {:.2f} s | {:.0f} s (rcssserver 19 synch mode, agent2d vs agent2d) | {:.1f}x faster |\n",
+                      args->team, args->team, args->games, steps / args->games, args->threads, per_match,
                       kRealServerSynchMatchSeconds, kRealServerSynchMatchSeconds / per_match);
-    md += fmt::format("| the same, CPU time of this process (what a quiet machine would take) | {:.2f} s | {:.0f} s | {:.1f}x |\n",
+    md += fmt::format("| the same, CPU time of this process, all threads (one thread on a quiet machine would take this) | {:.2f} s | {:.0f} s | {:.1f}x |\n",
                       cpu_per_match, kRealServerSynchMatchSeconds, kRealServerSynchMatchSeconds / cpu_per_match);
     md += fmt::format("| full-match replay ({} frames) | {:.0f} KB | {:.1f} MB text, {:.1f} MB gzipped (Gliders2012 replay) | {:.1f}x / {:.1f}x smaller |\n",
                       game->frames.size(), replay.size() / 1000.0, kPaperReplayBytes / 1e6, kPaperReplayGzBytes / 1e6,

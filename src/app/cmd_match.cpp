@@ -2,7 +2,9 @@
 // the in-process fast mode (no sockets, no sleeps), logs to DIR, final score on stdout.
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "commands.h"
@@ -18,6 +20,7 @@ namespace {
 struct MatchArgs {
   std::string left, right, out = ".", date = "20260101000000-";
   std::uint64_t seed = 1;
+  int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool list = false;
   bool debug = false;
   std::vector<std::string> options;
@@ -36,6 +39,10 @@ Run add_match(CLI::App& app) {
   sub->add_option("--seed", args->seed, "simulator seed (also the hetero player seed)")->capture_default_str();
   sub->add_option("--out", args->out, "directory for the rcg and rcl")->capture_default_str();
   sub->add_option("--date", args->date, "date prefix of the log names (YYYYmmddHHMMSS-)")->capture_default_str();
+  sub->add_option("--threads", args->threads,
+                  "threads the clients think on within a phase (the logs do not depend on it; default: the cores)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 256));
   sub->add_flag("--list", args->list, "list the registered teams");
   sub->add_flag("--debug", args->debug,
                 "write the players' decision debug stream (docs/debug-format.md) into <rcg name>.debug/, "
@@ -50,6 +57,7 @@ Run add_match(CLI::App& app) {
     }
     server::MatchConfig cfg = server::MatchConfig::defaults();
     cfg.seed = args->seed;
+    cfg.threads = args->threads;
     cfg.log_date = args->date;
     if (args->date.size() >= 12) cfg.result_date = args->date.substr(0, 12);
     cfg.sp.game_log_dir = args->out;

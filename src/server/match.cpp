@@ -3,7 +3,10 @@
 
 #include <fmt/core.h>
 
+#include <functional>
 #include <utility>
+
+#include "phase_pool.h"
 
 namespace gliders::server {
 
@@ -47,20 +50,45 @@ Result<MatchResult> run_match(const MatchConfig& config, std::vector<std::unique
   auto ep_of = [](std::size_t i) { return static_cast<Endpoint>(i + 1); };
   for (std::size_t i = 0; i < clients.size(); ++i) st.receive(ep_of(i), ports[i], false, clients[i]->init_message());
 
-  std::vector<std::string> answers;
-  // Hands the Stadium's datagrams to the clients in production order; their answers go back
-  // as received datagrams (on the client's own socket once it is accepted). Returns the number
-  // of answers.
+  // Hands the Stadium's datagrams to the clients, each client getting its own in production
+  // order; their answers go back as received datagrams (on the client's own socket once it is
+  // accepted) in production order. A client sees only its own datagrams, so the clients of one
+  // batch can think at the same time (config.threads) and the Stadium still receives the same
+  // bytes in the same order. Returns the number of answers.
+  std::unique_ptr<PhasePool> pool;
+  if (config.threads > 1 && clients.size() > 1) pool = std::make_unique<PhasePool>(config.threads);
+  std::vector<Datagram> batch;
+  std::vector<std::vector<std::string>> answers;        // per datagram of the batch
+  std::vector<std::vector<std::size_t>> of_client(clients.size());  // datagram indices per client
+  std::vector<std::size_t> busy;                        // clients with datagrams in the batch
+  const std::function<void(std::size_t)> serve = [&](std::size_t j) {
+    const std::size_t i = busy[j];
+    for (const std::size_t k : of_client[i])
+      if (!clients[i]->finished()) clients[i]->on_datagram(batch[k].text, answers[k]);
+  };
   auto deliver = [&]() {
-    std::size_t n = 0;
-    for (Datagram& d : st.take_outgoing()) {
-      const std::size_t i = static_cast<std::size_t>(d.to - 1);
-      if (i >= clients.size() || clients[i]->finished()) continue;
-      answers.clear();
-      clients[i]->on_datagram(d.text, answers);
-      for (const std::string& a : answers) st.receive(d.to, ports[i], st.has_client(d.to), a);
-      n += answers.size();
+    batch = st.take_outgoing();
+    if (answers.size() < batch.size()) answers.resize(batch.size());
+    busy.clear();
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      answers[k].clear();
+      const std::size_t i = static_cast<std::size_t>(batch[k].to - 1);
+      if (i >= clients.size()) continue;
+      if (of_client[i].empty()) busy.push_back(i);
+      of_client[i].push_back(k);
     }
+    if (pool && busy.size() > 1) pool->run(busy.size(), serve);
+    else
+      for (std::size_t j = 0; j < busy.size(); ++j) serve(j);
+    std::size_t n = 0;
+    for (std::size_t k = 0; k < batch.size(); ++k) {
+      const Endpoint to = batch[k].to;
+      const std::size_t i = static_cast<std::size_t>(to - 1);
+      if (i >= clients.size()) continue;
+      for (const std::string& a : answers[k]) st.receive(to, ports[i], st.has_client(to), a);
+      n += answers[k].size();
+    }
+    for (const std::size_t i : busy) of_client[i].clear();
     return n;
   };
 

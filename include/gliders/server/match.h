@@ -25,12 +25,15 @@ struct MatchConfig {
   std::string log_date = "20260101000000-";  ///< fixed date of the file names (see StadiumOptions)
   std::string result_date = "202601010000";
   bool write_logs = true;
+  /// Non-empty: the players write their decision debug stream there (MemberSpec::debug_dir).
+  std::string debug_dir;
+  /// Threads the clients think on within a phase (1: all on the calling thread). The logs do
+  /// not depend on it: answers are applied in the same order whatever thread made them.
+  int threads = 1;
   /// Measurement only (tests, bench; agents never see it): called after every think phase, before
   /// the next step, with the simulator's state and the clients (in the order given); once more
   /// with `finished` true after the game ended, before the clients are destroyed.
   std::function<void(const sim::World&, std::span<const std::unique_ptr<Client>> clients, bool finished)> observe;
-  /// Non-empty: the players write their decision debug stream there (MemberSpec::debug_dir).
-  std::string debug_dir;
   /// Defaults for a match: synch mode, auto mode, logs into sp.game_log_dir/text_log_dir.
   static MatchConfig defaults();
 };
