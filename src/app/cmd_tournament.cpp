@@ -104,7 +104,8 @@ Run add_tournament(CLI::App& app) {
   sub->add_option("--left", cfg.team_a, "team A: registry name or directory with start.sh");
   sub->add_option("--right", cfg.team_b, "team B: registry name or directory with start.sh");
   sub->add_option("--games", cfg.games, "number of games")->check(CLI::NonNegativeNumber);
-  sub->add_option("--jobs", cfg.jobs, "games at a time (default: number of cores)")->capture_default_str();
+  sub->add_option("--jobs", cfg.jobs, "games at a time (default: number of cores; with --slurm the scheduler decides)")
+      ->capture_default_str();
   sub->add_option("--seed", cfg.seed, "seed of game 0 (game i uses seed+i)")->capture_default_str();
   sub->add_option("--out", cfg.out, "output directory (results.sqlite, games/)")->capture_default_str();
   sub->add_option("--game-timeout", cfg.game_timeout_s, "seconds before a game is killed and recorded failed")
@@ -116,7 +117,9 @@ Run add_tournament(CLI::App& app) {
                   "auto_mode=true game_log_dir=GAMEDIR, the score is read from its rcg file name");
   sub->add_option("--port-base", cfg.port_base, "network games: first UDP port (job slot k probes from base+3k)")
       ->capture_default_str();
-  sub->add_flag("--slurm", cfg.slurm, "submit the games as a Slurm job array (sbatch) and collect the results");
+  sub->add_flag("--slurm", cfg.slurm,
+                "submit the games as a Slurm job array (sbatch; DIR must be on a file system the nodes share) and "
+                "collect the results");
   sub->add_option("--sbatch-arg", cfg.sbatch_args, "extra sbatch option, e.g. --sbatch-arg=--partition=x (repeatable)")
       ->allow_extra_args(false);
   sub->add_flag("--json", args->json, "print one JSON summary object on stdout at the end");

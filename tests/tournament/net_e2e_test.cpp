@@ -28,9 +28,11 @@ fs::path make_team(const fs::path& parent, const std::string& name, const std::s
   return dir;
 }
 
-// No process of the test's games is left: none naming its directory, its team or its ports.
-void expect_nothing_left(const fs::path& dir, const std::string& team, int port_base, int ports) {
-  std::vector<std::string> marks = {dir.string(), "--team " + team + " "};
+// No process of the test's games is left: none naming its directory, its (unique) team name or
+// its ports. Built-in teams are found by port only: other tests may run "base" players too.
+void expect_nothing_left(const fs::path& dir, const std::string& unique_team, int port_base, int ports) {
+  std::vector<std::string> marks = {dir.string()};
+  if (!unique_team.empty()) marks.push_back("--team " + unique_team + " ");
   for (int p = port_base; p < port_base + ports; ++p) marks.push_back("--port " + std::to_string(p) + " ");
   for (const auto& m : marks) EXPECT_TRUE(e2e::processes_with(m).empty()) << "a process with '" << m << "' is left";
 }
@@ -77,7 +79,6 @@ TEST(TournamentNetE2E, DirectoryTeamAgainstBuiltInTeamInSynchMode) {
     EXPECT_TRUE(fs::exists(r[i].rcg)) << r[i].rcg;
   }
   expect_nothing_left(f.dir, name, f.port, 6);
-  expect_nothing_left(f.dir, "base", f.port, 6);
 }
 
 TEST(TournamentNetE2E, ExternalServerCommandAndATeamThatCannotStart) {
@@ -113,7 +114,7 @@ TEST(TournamentNetE2E, ExternalServerCommandAndATeamThatCannotStart) {
   EXPECT_EQ(r[0].status, "failed");
   EXPECT_NE(r[0].reason.find("no binary here"), std::string::npos) << r[0].reason;
   EXPECT_NE(r[0].reason.find("exit 3"), std::string::npos) << r[0].reason;
-  expect_nothing_left(f.dir, "base", f.port, 6);
+  expect_nothing_left(f.dir, "", f.port, 6);
 }
 
 TEST(TournamentNetE2E, TimedOutGameIsRecordedAndLeavesNoProcess) {
@@ -135,5 +136,4 @@ TEST(TournamentNetE2E, TimedOutGameIsRecordedAndLeavesNoProcess) {
   EXPECT_EQ(r[0].status, "failed");
   EXPECT_NE(r[0].reason.find("timeout"), std::string::npos) << r[0].reason;
   expect_nothing_left(f.dir, name, f.port, 6);
-  expect_nothing_left(f.dir, "base", f.port, 6);
 }
