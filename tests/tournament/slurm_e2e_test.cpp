@@ -186,3 +186,32 @@ TEST(TournamentSlurmE2E, JobArrayGamesLandInTheStore) {
   }
   EXPECT_TRUE(e2e::processes_with("--team " + name + " ").empty()) << "a player of the directory team is left";
 }
+
+// Without a cluster: stand-ins for sbatch (runs task 0 only, at once) and squeue (the job is
+// gone), so a task that never ran must be recorded failed with the reason, and the run ends.
+TEST(TournamentSlurmE2E, TaskWithoutResultIsRecordedFailed) {
+  const fs::path dir = fs::temp_directory_path() / ("gliders-slurm-fake-" + std::to_string(getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "bin");
+  std::ofstream(dir / "bin" / "sbatch") << "#!/bin/sh\nfor last; do :; done\n"
+                                           "SLURM_ARRAY_TASK_ID=0 /bin/sh \"$last\" > /dev/null 2>&1\necho 42\n";
+  std::ofstream(dir / "bin" / "squeue") << "#!/bin/sh\nexit 0\n";
+  std::ofstream(dir / "bin" / "scancel") << "#!/bin/sh\nexit 0\n";
+  for (const char* b : {"sbatch", "squeue", "scancel"}) fs::permissions(dir / "bin" / b, fs::perms::owner_all);
+  const std::string old_path = getenv("PATH") ? getenv("PATH") : "/usr/bin:/bin";
+  setenv("PATH", ((dir / "bin").string() + ":" + old_path).c_str(), 1);
+  const fs::path out = dir / "t";
+  const pid_t p = e2e::start({GLIDERS_BIN, "tournament", "--left", "base", "--right", "base", "--games", "2", "--out",
+                              out.string(), "--slurm", "--game-timeout", "30", "server::half_time=5",
+                              "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false"},
+                             dir / "tournament.txt");
+  const int st = e2e::wait_bounded(p, std::chrono::seconds(40));
+  setenv("PATH", old_path.c_str(), 1);
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << e2e::read_text(dir / "tournament.txt");
+  const auto r = e2e::rows(out / "results.sqlite");
+  ASSERT_EQ(r.size(), 2u) << e2e::read_text(dir / "tournament.txt");
+  EXPECT_EQ(r[0].status, "ok") << r[0].reason;
+  EXPECT_EQ(r[1].status, "failed");
+  EXPECT_NE(r[1].reason.find("job 42 ended without a result"), std::string::npos) << r[1].reason;
+  fs::remove_all(dir);
+}
