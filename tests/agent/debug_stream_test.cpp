@@ -177,6 +177,7 @@ MatchOutput play(const fs::path& dir, int threads) {
   cfg.seed = 3;
   set_threads(cfg, threads);
   cfg.sp.half_time = 3;  // 30 cycles per half
+  cfg.sp.kick_off_wait = 20;  // short wait at cycle 0 (the sanitizer build runs this test too)
   cfg.sp.nr_extra_halfs = 0;
   cfg.sp.penalty_shoot_outs = false;
   cfg.sp.game_log_dir = dir.string();
@@ -238,7 +239,8 @@ TEST(DebugStream, FastMatchWritesOneDeterministicFilePerPlayer) {
   std::map<int, int> per_cycle;
   for (const auto& d : replay.decisions) ++per_cycle[replay.frames[d.frame].cycle];
   for (int cycle = 1; cycle <= 59; ++cycle) {
-    if (cycle != 30) EXPECT_EQ(per_cycle[cycle], 22) << "cycle " << cycle;
+    if (cycle == 30) continue;  // the half-time break: its show count differs
+    EXPECT_EQ(per_cycle[cycle], 22) << "cycle " << cycle;
   }
   auto decoded = log::decode_replay(log::encode_replay(replay));
   ASSERT_TRUE(decoded) << decoded.error().to_string();
