@@ -351,6 +351,8 @@ std::string Formation::to_csv() const {
 }
 
 std::array<Vec2, 11> Formation::positions(Vec2 ball) const {
+  // a lost ball estimate (NaN) falls in no triangle and is nearest to none: use the centre
+  if (!std::isfinite(ball.x) || !std::isfinite(ball.y)) ball = Vec2{};
   if (samples_.size() == 1) return samples_[0].players;
   if (triangles_.empty()) {
     // fewer than 3 (or collinear) samples: nearest sample

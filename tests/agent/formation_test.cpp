@@ -1,7 +1,9 @@
 // Formations: exact at the samples, convex blends inside, readers for agent2d's formats.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "gliders/agent/formation.h"
@@ -48,6 +50,16 @@ TEST(Formation, BlendInsideTriangleAndClampOutside) {
   const Vec2 o = f->position(1, {20, 20});
   EXPECT_NEAR(o.x, 5.0, 1e-9);
   EXPECT_NEAR(o.y, 5.0, 1e-9);
+}
+
+TEST(Formation, LostBallEstimateGivesFinitePositions) {
+  const FormationSet set = FormationSet::builtin();
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (const Vec2 ball : {Vec2{nan, 0.0}, Vec2{0.0, nan}, Vec2{std::numeric_limits<double>::infinity(), 1.0}})
+    for (int u = 1; u <= 11; ++u) {
+      const Vec2 p = set.normal.position(u, ball);
+      EXPECT_TRUE(std::isfinite(p.x) && std::isfinite(p.y)) << "unum " << u;
+    }
 }
 
 constexpr const char* kTextV2 =
