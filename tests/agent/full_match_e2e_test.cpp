@@ -284,45 +284,52 @@ void expect_restarts_in_time(const MatchOutcome& o) {
   EXPECT_LT(longest, drop_ball_time) << longest_mode;
 }
 
-TEST(FullMatch, BaseVsBaseCompleteWithoutRejectedCommands) { expect_complete_and_legal(base_vs_base()); }
-
-TEST(FullMatch, BaseVsBaseScoresGoals) {
+// One test per match: ctest runs every TEST in its own process, and a match costs ~6 s of CPU.
+TEST(FullMatch, BaseVsBase) {
   const auto& o = base_vs_base();
   ASSERT_TRUE(o.result.has_value()) << o.error;
-  EXPECT_GE(o.result->score_l + o.result->score_r, 1);
-  int goals_in_log = 0;
-  for (const auto& m : o.modes) goals_in_log += m.mode.rfind("goal_l", 0) == 0 || m.mode.rfind("goal_r", 0) == 0 ? 1 : 0;
-  EXPECT_EQ(goals_in_log, o.result->score_l + o.result->score_r);
-}
-
-TEST(FullMatch, BaseVsBaseRestartsInTime) { expect_restarts_in_time(base_vs_base()); }
-
-// Generous bounds: a regression guard; the figures go to docs/benchmarks.md.
-TEST(FullMatch, WorldModelAccuracyAgainstTheSimulator) {
-  const auto& o = base_vs_base();
-  ASSERT_TRUE(o.result.has_value()) << o.error;
-  const auto& e = o.wm;
-  ASSERT_GT(e.self_pos.v.size(), 10000u);
-  EXPECT_LT(e.self_pos.q(0.5), 0.5);
-  EXPECT_LT(e.self_pos.q(0.95), 2.0);
-  EXPECT_LT(e.ball_pos.q(0.5), 1.0);
-  EXPECT_LT(e.ball_pos.q(0.95), 4.0);
-  EXPECT_LT(e.ball_vel.q(0.5), 0.3);
-  EXPECT_LT(e.ball_vel.q(0.95), 3.0);
-  EXPECT_LT(e.mates.q(0.5), 1.5);
-  EXPECT_LT(e.opps.q(0.5), 1.5);
-  EXPECT_LT(e.mates.q(0.95), 5.0);
-  EXPECT_LT(e.opps.q(0.95), 5.0);
-  EXPECT_GT(e.players_tracked, e.players_near / 2);
-}
-
-// The coaches estimate the opponents' types from see_global and tell their players.
-TEST(FullMatch, OpponentTypesEstimated) {
-  const auto& o = base_vs_base();
-  ASSERT_TRUE(o.result.has_value()) << o.error;
-  EXPECT_EQ(o.types_wrong, 0);
-  EXPECT_GE(o.types_right, 16);  // of 22 (a goalie may hardly move)
-  EXPECT_GE(o.players_told_types, 20);
+  {
+    SCOPED_TRACE("complete, no rejected commands");
+    expect_complete_and_legal(o);
+  }
+  {
+    SCOPED_TRACE("goals are scored");
+    EXPECT_GE(o.result->score_l + o.result->score_r, 1);
+    int goals_in_log = 0;
+    for (const auto& m : o.modes)
+      goals_in_log += m.mode.rfind("goal_l", 0) == 0 || m.mode.rfind("goal_r", 0) == 0 ? 1 : 0;
+    EXPECT_EQ(goals_in_log, o.result->score_l + o.result->score_r);
+  }
+  {
+    SCOPED_TRACE("set plays restarted in time");
+    expect_restarts_in_time(o);
+  }
+  {
+    // Generous bounds: a regression guard; the figures go to docs/benchmarks.md.
+    SCOPED_TRACE("world model against the simulator");
+    const auto& e = o.wm;
+    ASSERT_GT(e.self_pos.v.size(), 10000u);
+    EXPECT_LT(e.self_pos.q(0.5), 0.5);
+    EXPECT_LT(e.self_pos.q(0.95), 2.0);
+    EXPECT_LT(e.ball_pos.q(0.5), 1.0);
+    EXPECT_LT(e.ball_pos.q(0.95), 4.0);
+    EXPECT_LT(e.ball_vel.q(0.5), 0.3);
+    EXPECT_LT(e.ball_vel.q(0.95), 3.0);
+    EXPECT_LT(e.ball_vel_seen.q(0.5), 0.15);
+    EXPECT_LT(e.ball_vel_seen.q(0.95), 0.5);
+    EXPECT_LT(e.mates.q(0.5), 1.5);
+    EXPECT_LT(e.opps.q(0.5), 1.5);
+    EXPECT_LT(e.mates.q(0.95), 5.0);
+    EXPECT_LT(e.opps.q(0.95), 5.0);
+    EXPECT_GT(e.players_tracked, e.players_near / 2);
+  }
+  {
+    // The coaches estimate the opponents' types from see_global and tell their players.
+    SCOPED_TRACE("opponent types estimated");
+    EXPECT_EQ(o.types_wrong, 0);
+    EXPECT_GE(o.types_right, 16);  // of 22 (a goalie may hardly move)
+    EXPECT_GE(o.players_told_types, 20);
+  }
 }
 
 TEST(FullMatch, GlidersVsBaseWhenRegistered) {
