@@ -163,6 +163,52 @@ TEST(Formation, ReadsJson) {
   EXPECT_NEAR(g->position(7, {12, 4}).dist(f->position(7, {12, 4})), 0.0, 1e-9);
 }
 
+// Written by hand in the layout of librcsc's formation writer (tabs, "index", spaces before ':').
+constexpr const char* kHandWrittenJson = R"({
+	"method" : "Static",
+	"role" : [
+		{ "number" :  1, "name" : "Goalie",        "type" : "G",  "pair" :  0 },
+		{ "number" :  2, "name" : "CenterBack",    "type" : "DF", "pair" : -1 },
+		{ "number" :  3, "name" : "CenterBack",    "type" : "DF", "pair" :  2 },
+		{ "number" :  4, "name" : "SideBack",      "type" : "DF", "pair" : -1 },
+		{ "number" :  5, "name" : "SideBack",      "type" : "DF", "pair" :  4 },
+		{ "number" :  6, "name" : "DefensiveHalf", "type" : "MF", "pair" :  0 },
+		{ "number" :  7, "name" : "OffensiveHalf", "type" : "MF", "pair" : -1 },
+		{ "number" :  8, "name" : "OffensiveHalf", "type" : "MF", "pair" :  7 },
+		{ "number" :  9, "name" : "SideForward",   "type" : "FW", "pair" : -1 },
+		{ "number" : 10, "name" : "SideForward",   "type" : "FW", "pair" :  9 },
+		{ "number" : 11, "name" : "CenterForward", "type" : "FW", "pair" :  0 }
+	],
+	"data" : [
+		{
+			"index" : 0,
+			"ball" : { "x" : 0.0, "y" : 0.0 },
+			"1" :  { "x" : -50.0, "y" :   0.0 },
+			"2" :  { "x" : -18.0, "y" :  -5.0 },
+			"3" :  { "x" : -18.0, "y" :   5.0 },
+			"4" :  { "x" : -15.0, "y" : -20.0 },
+			"5" :  { "x" : -15.0, "y" :  20.0 },
+			"6" :  { "x" : -12.0, "y" :   0.0 },
+			"7" :  { "x" :  -8.0, "y" :  -9.0 },
+			"8" :  { "x" :  -8.0, "y" :   9.0 },
+			"9" :  { "x" :  -1.5, "y" : -19.0 },
+			"10" : { "x" :  -1.5, "y" :  19.0 },
+			"11" : { "x" :  -1.0, "y" :   0.0 }
+		}
+	]
+}
+)";
+
+TEST(Formation, ReadsHandWrittenJson) {
+  auto f = Formation::parse(kHandWrittenJson, "before-kick-off.conf");
+  ASSERT_TRUE(f.has_value()) << f.error().to_string();
+  EXPECT_TRUE(f->is_static());
+  EXPECT_EQ(f->role(9).name, "SideForward");
+  EXPECT_EQ(f->role(10).symmetry, 9);
+  EXPECT_EQ(f->position(4, {20, 10}), (Vec2{-15.0, -20.0}));
+  EXPECT_EQ(f->position(11, {-30, 0}), (Vec2{-1.0, 0.0}));
+}
+
 TEST(Formation, ReadsJsonStatic) {
   std::string text = json_formation();
   text.replace(text.find("DelaunayTriangulation"), 21, "Static");
