@@ -255,7 +255,11 @@ Act BaseBrain::with_ball(const Scene& s) {
   TropismEvaluator tropism(cfg_.search.eval);
   TacticsEvaluator tactics(cfg_.search.eval);
   Evaluator& eval = cfg_.holder == HolderEvaluation::Tactics ? static_cast<Evaluator&>(tactics) : tropism;
-  const ChainResult r = search_chain(s, eval, cfg_.search);
+  // In synch mode (fast mode included) the server waits for (done): the wall-clock cap would
+  // only make decisions depend on the machine's load, so the node budget alone limits the search.
+  ChainSearchConfig search = cfg_.search;
+  if (s.sp.synch_mode) search.time_budget_ms = 0.0;
+  const ChainResult r = search_chain(s, eval, search);
   trace_.cycle = s.cycle;
   trace_.unum = s.self.unum;
   trace_.role = "holder";
