@@ -48,6 +48,16 @@ std::uint64_t fnv1a(std::uint64_t h, std::string_view bytes) {
   return h;
 }
 
+// The rcg's server_param line names the log directory (a fresh temporary one by default):
+// hash everything else, so that the signature depends on the play only.
+std::uint64_t fnv1a_without_server_param(std::uint64_t h, std::string_view log) {
+  const std::size_t at = log.find("\n(server_param ");
+  if (at == std::string_view::npos) return fnv1a(h, log);
+  const std::size_t end = log.find('\n', at + 1);
+  h = fnv1a(h, log.substr(0, at));
+  return end == std::string_view::npos ? h : fnv1a(h, log.substr(end));
+}
+
 double seconds_since(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
 }
@@ -149,7 +159,7 @@ Run add_bench(CLI::App& app) {
           fmt::print(stderr, "gliders bench: {}\n", bytes.error().to_string());
           return 1;
         }
-        signature = fnv1a(signature, *bytes);
+        signature = fnv1a_without_server_param(signature, *bytes);
       }
       if (args->out.empty()) {
         fs::remove(r->logs.rcg);
