@@ -6,8 +6,9 @@
 //   * set plays: the taker goes to the ball and kicks after a short wait; the others take
 //     set-play positions (keeping 9.15 m from their restarts); never a second touch after a
 //     set-play kick once the taker has dashed (no free_kick_fault);
-//   * play on with the ball: shoot if a shot can score, else pass to the best safe teammate,
-//     else dribble, else clear;
+//   * play on with the ball: the first action of the best action chain (chain_search.h),
+//     rated by tropism or tactics (BaseConfig::holder, evaluate.h); when no chain is safe, shoot
+//     if a shot can score, else pass to the best safe teammate, else dribble, else clear;
 //   * play on without it: tackle when it can win the ball from an opponent, intercept when we
 //     are the fastest teammate, else go to the formation position behind the offside line;
 //   * goalie: catch, position, free kick after the catch.
