@@ -15,7 +15,12 @@ int set_play_taker(const Scene& s) {
                             s.mode.type == PlayModeType::GoalieCatchBall ||
                             (s.mode.type == PlayModeType::FreeKick && s.ball.pos.x < -kPenaltyAreaX &&
                              std::fabs(s.ball.pos.y) < kPenaltyAreaHalfWidth);
-  if (goalie_kicks) {
+  // A goal kick whose ball has left its spot but not the penalty area was kicked short; the
+  // goalie may not kick again after a dash (free-kick fault), so a field player finishes it.
+  const Vec2 goal_kick_spot{-(kPitchHalfLength - 5.5), s.ball.pos.y > 0.0 ? 9.16 : -9.16};
+  const bool short_goal_kick = s.mode.type == PlayModeType::GoalKick && s.ball.pos.dist(goal_kick_spot) > 1.5 &&
+                               s.ball.vel.r() < 0.5;
+  if (goalie_kicks && !short_goal_kick) {
     if (s.self.goalie) return s.self.unum;
     for (const auto& m : s.teammates)
       if (m.goalie) return m.unum;
@@ -63,6 +68,20 @@ Vec2 set_play_position(const Scene& s, const FormationSet& f, int unum) {
   return p;
 }
 
+namespace {
+
+bool in_own_penalty_area(Vec2 p, double margin) {
+  return p.x < -kPenaltyAreaX + margin && std::fabs(p.y) < kPenaltyAreaHalfWidth + margin;
+}
+
+}  // namespace
+
+bool leaves_own_area(const Scene& s, const KickPlan& p) {
+  const Vec2 dir = (p.target - s.ball.pos).with_length(1.0);
+  const Vec2 rest = s.ball.pos + dir * (p.first_speed / (1.0 - s.sp.ball_decay));
+  return !in_own_penalty_area(rest, 3.0);
+}
+
 Act set_play_taker_action(const Scene& s, int mode_cycles) {
   if (!s.kickable()) {
     GoToOptions opt;
@@ -82,9 +101,9 @@ Act set_play_taker_action(const Scene& s, int mode_cycles) {
       if (auto k = execute_plan(s, *sh)) return k->named("taker_shoot");
   }
   if (auto p = best_pass(s)) {
-    // a goal kick is in play only once the ball has left our penalty area: no pass inside it
-    const bool in_own_area = p->target.x < -kPenaltyAreaX + 2.0 && std::fabs(p->target.y) < kPenaltyAreaHalfWidth + 2.0;
-    if (!(s.mode.type == PlayModeType::GoalKick && in_own_area))
+    // a goal kick is in play only once the ball has left our penalty area, and nobody but the
+    // taker plays the ball before that: the ball must leave the area before it stops
+    if (!(s.mode.type == PlayModeType::GoalKick && !leaves_own_area(s, *p)))
       if (auto k = execute_plan(s, *p)) return k->named("taker_pass");
   }
   if (s.mode.type == PlayModeType::KickOff) {

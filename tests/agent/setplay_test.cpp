@@ -28,12 +28,37 @@ TEST(SetPlay, TakerIsNearestFieldPlayer) {
   EXPECT_EQ(set_play_taker(s), 8);
   s.teammates.back().pos = {-10, 0};
   EXPECT_EQ(set_play_taker(s), 7);
-  // goal kick: the goalie
+  // goal kick: the goalie, with the ball on its spot
   s.mode.type = PlayModeType::GoalKick;
   auto g = player(Team::Ours, 1, {-50, 0});
   g.goalie = true;
   s.teammates.push_back(g);
+  s.ball.pos = {-47.0, 9.16};
+  s.ball.vel = {};
   EXPECT_EQ(set_play_taker(s), 1);
+  // ... kicked short: it lies still in the area, the nearest field player finishes it
+  s.ball.pos = {-40.0, 12.0};
+  s.teammates.back().pos = {-46.0, 9.0};
+  s.teammates[s.teammates.size() - 2].pos = {-38.0, 13.0};  // unum 8
+  EXPECT_EQ(set_play_taker(s), 8);
+  // ... still rolling: the goalie's kick is not over yet
+  s.ball.vel = {1.5, 0.0};
+  EXPECT_EQ(set_play_taker(s), 1);
+}
+
+TEST(SetPlay, GoalKickPassMustLeaveTheArea) {
+  Scene s = kick_in_scene(Team::Ours);
+  s.mode.type = PlayModeType::GoalKick;
+  s.ball.pos = {-47.0, 9.16};
+  KickPlan p;
+  p.target = {-47.0, 30.0};  // along the goal line: rests at y = 9.16 + 2.6 / 0.06 > 43
+  p.first_speed = 2.6;
+  EXPECT_TRUE(leaves_own_area(s, p));
+  p.first_speed = 0.4;  // rests about 6.7 m away, still inside the area
+  EXPECT_FALSE(leaves_own_area(s, p));
+  p.target = {-30.0, 9.16};
+  p.first_speed = 1.0;  // rests about 17 m ahead: x = -30.5, out by more than the margin
+  EXPECT_TRUE(leaves_own_area(s, p));
 }
 
 TEST(SetPlay, WaitIsWellBelowDropBallTime) {

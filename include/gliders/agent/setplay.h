@@ -20,6 +20,10 @@ int set_play_wait(const Scene& s);
 /// their goal kick; always behind the offside line.
 Vec2 set_play_position(const Scene& s, const FormationSet& f, int unum);
 
+/// Whether the ball of `plan` comes to rest out of our penalty area (with a 3 m margin): a goal
+/// kick is in play only once the ball has left the area, and only the taker may play it before.
+bool leaves_own_area(const Scene& s, const KickPlan& plan);
+
 /// The taker's action: walk to the ball, wait, then pass/shoot/clear with a (multi-step) kick.
 Act set_play_taker_action(const Scene& s, int mode_cycles);
 
