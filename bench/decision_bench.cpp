@@ -74,7 +74,8 @@ Scene holder_scene(Rng& rng, const FormationSet& f) {
   std::vector<double> xs;
   for (const auto& o : s.opponents) xs.push_back(o.pos.x);
   std::sort(xs.rbegin(), xs.rend());
-  s.offside_line_x = std::max({xs[1], ball.x, 0.0});
+  const double second_last = xs.size() > 1 ? xs[1] : 0.0;
+  s.offside_line_x = std::max({second_last, ball.x, 0.0});
   return s;
 }
 

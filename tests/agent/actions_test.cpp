@@ -40,8 +40,11 @@ TEST(Actions, PassThroughAnOpponentIsRejected) {
   Scene s = make_scene({0, 0}, 0.0, {0.6, 0.0});
   s.teammates.push_back(player(Team::Ours, 9, {16, 0}));
   s.opponents.push_back(player(Team::Theirs, 5, {8, 0.3}, 180.0));
-  for (const auto& a : generate_actions(s))
-    if (a.kind == ActionKind::Pass) EXPECT_NE(a.plan.receiver, 9) << "direct pass through the opponent";
+  for (const auto& a : generate_actions(s)) {
+    if (a.kind == ActionKind::Pass) {
+      EXPECT_NE(a.plan.receiver, 9) << "direct pass through the opponent";
+    }
+  }
 }
 
 TEST(Actions, LeadAndThroughPassesReachableByTheReceiver) {
