@@ -9,6 +9,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "gliders/core/web_text.h"
 #include "gliders/tournament/runner.h"
 #include "gliders/tournament/stats.h"
 
@@ -17,34 +18,6 @@ namespace gliders::tournament {
 namespace fs = std::filesystem;
 
 namespace {
-
-std::string html_escape(const std::string& s) {
-  std::string out;
-  out.reserve(s.size());
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-// Percent-encodes everything but the unreserved characters and '/', so a path is one URL path.
-std::string url_path_encode(const std::string& s) {
-  std::string out;
-  for (unsigned char c : s) {
-    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~' || c == '/')
-      out += static_cast<char>(c);
-    else
-      out += fmt::format("%{:02X}", c);
-  }
-  return out;
-}
 
 std::string param(const ReportData& d, const std::string& key, const std::string& fallback = "?") {
   auto it = d.params.find(key);
@@ -77,8 +50,8 @@ std::string histogram_svg(const std::vector<double>& gd) {
     hi = std::max(hi, static_cast<int>(v));
   }
   std::vector<int> count(static_cast<std::size_t>(hi - lo + 1), 0);
-  for (double v : gd) ++count[static_cast<std::size_t>(static_cast<int>(v) - lo)];
-  const int peak = std::max(1, *std::max_element(count.begin(), count.end()));
+  int peak = 1;
+  for (double v : gd) peak = std::max(peak, ++count[static_cast<std::size_t>(static_cast<int>(v) - lo)]);
   Plot p;
   const double bin_w = std::min(60.0, p.inner_w() / static_cast<double>(count.size()));
   std::string s = fmt::format(
@@ -209,7 +182,7 @@ std::string games_table_html(const std::vector<GameRecord>& games, const fs::pat
     if (link.empty())
       h += "<td>(no log)</td>";
     else
-      h += fmt::format("<td><a class=\"replay\" href=\"{}\">watch</a></td>", html_escape(url_path_encode(link)));
+      h += fmt::format("<td><a class=\"replay\" href=\"{}\">watch</a></td>", html_escape(percent_encode(link, true)));
     h += "</tr>\n";
   }
   h += "</tbody>\n</table>\n";

@@ -8,6 +8,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "gliders/core/web_text.h"
 #include "report_routes.h"
 
 namespace gliders::view {
@@ -20,32 +21,6 @@ bool is_within(const fs::path& base, const fs::path& p) {
   for (; b != base.end(); ++b, ++q)
     if (q == p.end() || *b != *q) return false;
   return true;
-}
-
-std::string html_escape(const std::string& s) {
-  std::string out;
-  for (char c : s) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&#39;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
-std::string percent_encode(const std::string& s, bool keep_slash) {
-  std::string out;
-  for (unsigned char c : s) {
-    if (std::isalnum(c) || c == '-' || c == '.' || c == '_' || c == '~' || (keep_slash && c == '/'))
-      out += static_cast<char>(c);
-    else
-      out += fmt::format("%{:02X}", c);
-  }
-  return out;
 }
 
 void send_text(httplib::Response& res, int status, const std::string& text) {
