@@ -27,6 +27,7 @@ log::DecisionCandidate field_candidate(const TraceCandidate& c, Side side) {
   out.receiver = c.receiver;
   out.depth = c.depth;
   out.state = field_state(c.state, side);
+  if (!c.tactic.empty()) out.state.tactic = c.tactic;
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "gliders/agent/action_trace.h"
 #include "gliders/agent/goalie.h"
 #include "gliders/agent/intercept.h"
 #include "gliders/agent/kick.h"
@@ -64,7 +65,6 @@ std::optional<Act> execute_plan(const Scene& s, const KickPlan& plan) {
 std::unique_ptr<Brain> make_base_brain(BaseConfig cfg) { return std::make_unique<BaseBrain>(std::move(cfg)); }
 
 void BaseBrain::think(const WorldModel& world, CommandSet& out) {
-  trace_.clear();
   const Scene s = scene_from_world(world);
   apply(decide(s), out);
 }
@@ -101,6 +101,16 @@ Scene rotated_180(const Scene& s) {
 
 bool is_before_kick_off(const GameMode& m) {
   return m.type == PlayModeType::BeforeKickOff || m.type == PlayModeType::AfterGoal;
+}
+
+/// The debug stream's role of a decision that neither the holder search nor the positioning
+/// traced, by the branch of BaseBrain::decide that took it.
+std::string_view untraced_role(const Scene& s) {
+  if (is_before_kick_off(s.mode)) return "kickoff";
+  if (is_penalty_mode(s.mode)) return "penalty";
+  if (s.self.goalie) return "goalie";
+  if (s.mode.is_play_on() || set_play_kicker(s.mode) == Team::Neutral) return "chase";  // intercept, tackle
+  return "setplay";
 }
 
 /// Someone else is at the ball (by our estimate).
@@ -153,6 +163,7 @@ void BaseBrain::remember(const Scene& s) {
 }
 
 Act BaseBrain::decide(const Scene& s) {
+  trace_.clear();
   remember(s);
   Act a;
   const Team kicker = set_play_kicker(s.mode);
@@ -165,8 +176,11 @@ Act BaseBrain::decide(const Scene& s) {
     // play on (shoot / dribble, multiple kicks allowed), our goalie defends like in play on
     const bool ours = kicker == Team::Ours;
     const bool taking = ours && !s.self.goalie && set_play_taker(s) == s.self.unum;
-    if (taking && s.mode.type != PlayModeType::PenaltySetup)
-      a = s.ball.pos.x < 0.0 ? play_on(rotated_180(s)) : play_on(s);  // attack the goal at the ball
+    if (taking && s.mode.type != PlayModeType::PenaltySetup) {
+      const bool flip = s.ball.pos.x < 0.0;  // attack the goal at the ball
+      a = flip ? play_on(rotated_180(s)) : play_on(s);
+      if (flip) rotate_180(trace_);  // back to our team frame
+    }
     else if (!ours && s.self.goalie) a = s.ball.pos.x > 0.0 ? goalie(rotated_180(s)) : goalie(s);
     else if (auto t = turn_to_point(s, s.ball.pos, 10.0)) a = t->named("penalty_wait");
     else a.label = "penalty_wait";
@@ -198,6 +212,7 @@ Act BaseBrain::decide(const Scene& s) {
   }
   if (a.label.empty()) a.label = "idle";
   after_decision(s, a);
+  if (trace_.cycle < 0) trace_ = action_trace(s, a, untraced_role(s), cfg_.formations);
   return a;
 }
 
@@ -273,7 +288,9 @@ Act BaseBrain::with_ball(const Scene& s) {
   }
   trace_.think_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
   if (act) return *act;
-  return with_ball_fallback(s);
+  Act fallback = with_ball_fallback(s);
+  trace_.chosen = fallback_candidate(s, fallback);
+  return fallback;
 }
 
 Act BaseBrain::with_ball_fallback(const Scene& s) {
@@ -324,6 +341,7 @@ Act BaseBrain::position_by_formation(const Scene& s) {
   }
   Vec2 p = f.position(s.self.unum, s.ball.pos);
   if (s.offside_line_x > 0.0) p.x = std::min(p.x, s.offside_line_x - 1.0);
+  if (trace_.cycle < 0) trace_ = formation_trace(s, p);
   GoToOptions opt;
   const double dist = p.dist(s.self.pos);
   opt.dist_thr = std::max(1.0, s.ball.pos.dist(p) * 0.08);

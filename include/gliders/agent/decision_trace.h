@@ -19,13 +19,16 @@ struct TraceCandidate {
   DesirableState state;  ///< the candidate's own desirable state
   double rating = 0.0;   ///< lower is better
   int receiver = 0;      ///< pass receiver unum, 0 for none
-  int depth = 1;         ///< chain length of the candidate (1 = a single action)
+  int depth = 1;         ///< chain length of the candidate (1 = a single action, 0 = not from a search)
+  /// The state's tactic name when it is none of the desirable-state tactics (e.g. "ball" for a
+  /// set-play kick or an intercept); empty = tactic_name(state.tactic).
+  std::string tactic;
 };
 
 struct DecisionTrace {
   int cycle = -1;        ///< game cycle of the decision; -1 = nothing traced this cycle
   int unum = 0;
-  std::string role;      ///< "holder" (ball holder's search) or "position" (off-ball choice)
+  std::string role;      ///< "holder", "position", or a decision outside both (action_trace.h)
   TraceCandidate chosen;
   std::vector<TraceCandidate> top;       ///< best first, a few
   std::vector<DesirableState> states;    ///< the desirable states on offer this cycle
@@ -34,5 +37,17 @@ struct DecisionTrace {
 
   void clear() { *this = DecisionTrace{}; }
 };
+
+/// The trace seen from the other end of the field (a decision taken on a 180-degree rotated
+/// scene, e.g. the penalty taker attacking the goal at x < 0).
+inline void rotate_180(DecisionTrace& t) {
+  const auto flip = [](TraceCandidate& c) {
+    c.target = -c.target;
+    c.state.point = -c.state.point;
+  };
+  flip(t.chosen);
+  for (auto& c : t.top) flip(c);
+  for (auto& s : t.states) s.point = -s.point;
+}
 
 }  // namespace gliders::agent
