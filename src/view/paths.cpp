@@ -8,6 +8,7 @@
 #include <system_error>
 
 #include "gliders/view/server.h"
+#include "paths.h"
 
 namespace gliders::view {
 
@@ -24,16 +25,6 @@ std::string lower(std::string s) {
   return s;
 }
 
-// True when `p` (canonical) is `base` (canonical) or lies below it.
-bool is_within(const fs::path& base, const fs::path& p) {
-  auto b = base.begin();
-  auto q = p.begin();
-  for (; b != base.end(); ++b, ++q) {
-    if (q == p.end() || *b != *q) return false;
-  }
-  return true;
-}
-
 bool is_hex(char c) { return std::isxdigit(static_cast<unsigned char>(c)) != 0; }
 
 }  // namespace
@@ -46,15 +37,22 @@ FileKind classify(const fs::path& name) {
   return FileKind::Other;
 }
 
-Result<std::vector<LogEntry>> list_logs(const fs::path& root, int max_depth, const fs::path& skip) {
+bool is_within(const fs::path& base, const fs::path& p) {
+  auto b = base.begin();
+  auto q = p.begin();
+  for (; b != base.end(); ++b, ++q) {
+    if (q == p.end() || *b != *q) return false;
+  }
+  return true;
+}
+
+Result<fs::path> walk_inside(const fs::path& root, int max_depth, const fs::path& skip, const WalkVisitor& visit) {
   std::error_code ec;
   const fs::path base = fs::canonical(root, ec);
   if (ec) return fail(root.string(), 0, "cannot open directory: " + ec.message());
   if (!fs::is_directory(base, ec)) return fail(root.string(), 0, "not a directory");
   fs::path skip_canonical;
   if (!skip.empty()) skip_canonical = fs::weakly_canonical(skip, ec);
-
-  std::vector<LogEntry> out;
   // Depth-first walk by hand so that each symlinked directory can be checked against `base`
   // before it is entered, and loops through links cannot run away (depth bound).
   struct Dir { fs::path path; int depth; };
@@ -74,21 +72,32 @@ Result<std::vector<LogEntry>> list_logs(const fs::path& root, int max_depth, con
       if (ec2 || !is_within(base, real)) continue;  // dangling link or link out of root
       if (!skip_canonical.empty() && is_within(skip_canonical, real)) continue;
       if (fs::is_directory(real, ec2)) {
-        if (dir.depth + 1 < max_depth) todo.push_back({entry, dir.depth + 1});
+        if (dir.depth + 1 < max_depth && (!visit.enter || visit.enter(entry))) todo.push_back({entry, dir.depth + 1});
         continue;
       }
-      if (!fs::is_regular_file(real, ec2)) continue;
-      const FileKind kind = classify(entry);
-      if (kind == FileKind::Other) continue;
-      LogEntry e;
-      e.path = fs::relative(entry, base, ec2).generic_string();
-      if (ec2 || e.path.empty()) e.path = entry.lexically_relative(base).generic_string();
-      e.kind = kind;
-      e.bytes = fs::file_size(real, ec2);
-      if (ec2) e.bytes = 0;
-      out.push_back(std::move(e));
+      if (fs::is_regular_file(real, ec2) && visit.file) visit.file(base, entry, real);
     }
   }
+  return base;
+}
+
+Result<std::vector<LogEntry>> list_logs(const fs::path& root, int max_depth, const fs::path& skip) {
+  std::vector<LogEntry> out;
+  WalkVisitor visit;
+  visit.file = [&](const fs::path& base, const fs::path& entry, const fs::path& real) {
+    const FileKind kind = classify(entry);
+    if (kind == FileKind::Other) return;
+    std::error_code ec;
+    LogEntry e;
+    e.path = fs::relative(entry, base, ec).generic_string();
+    if (ec || e.path.empty()) e.path = entry.lexically_relative(base).generic_string();
+    e.kind = kind;
+    e.bytes = fs::file_size(real, ec);
+    if (ec) e.bytes = 0;
+    out.push_back(std::move(e));
+  };
+  auto walked = walk_inside(root, max_depth, skip, visit);
+  if (!walked) return tl::unexpected(walked.error());
   std::sort(out.begin(), out.end(), [](const LogEntry& a, const LogEntry& b) { return a.path < b.path; });
   return out;
 }

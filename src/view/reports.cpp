@@ -9,19 +9,12 @@
 #include <sstream>
 
 #include "gliders/core/web_text.h"
+#include "paths.h"
 #include "report_routes.h"
 
 namespace gliders::view {
 
 namespace {
-
-bool is_within(const fs::path& base, const fs::path& p) {
-  auto b = base.begin();
-  auto q = p.begin();
-  for (; b != base.end(); ++b, ++q)
-    if (q == p.end() || *b != *q) return false;
-  return true;
-}
 
 void send_text(httplib::Response& res, int status, const std::string& text) {
   res.status = status;
@@ -31,37 +24,15 @@ void send_text(httplib::Response& res, int status, const std::string& text) {
 }  // namespace
 
 Result<std::vector<std::string>> list_reports(const fs::path& root, int max_depth, const fs::path& skip) {
-  std::error_code ec;
-  const fs::path base = fs::canonical(root, ec);
-  if (ec) return fail(root.string(), 0, "cannot open directory: " + ec.message());
-  fs::path skip_canonical;
-  if (!skip.empty()) skip_canonical = fs::weakly_canonical(skip, ec);
   std::vector<std::string> out;
-  struct Dir { fs::path path; int depth; };
-  std::vector<Dir> todo{{base, 0}};
-  while (!todo.empty()) {
-    const Dir dir = todo.back();
-    todo.pop_back();
-    fs::directory_iterator it(dir.path, fs::directory_options::skip_permission_denied, ec);
-    if (ec) continue;
-    for (; it != fs::directory_iterator(); it.increment(ec)) {
-      if (ec) break;
-      const fs::path entry = it->path();
-      const std::string name = entry.filename().string();
-      if (!name.empty() && name[0] == '.') continue;
-      std::error_code ec2;
-      const fs::path real = fs::canonical(entry, ec2);
-      if (ec2 || !is_within(base, real)) continue;
-      if (!skip_canonical.empty() && is_within(skip_canonical, real)) continue;
-      if (fs::is_directory(real, ec2)) {
-        // A tournament's games/ directory holds hundreds of game directories and no report.
-        if (dir.depth + 1 < max_depth && name != "games") todo.push_back({entry, dir.depth + 1});
-        continue;
-      }
-      if (name == kReportName && fs::is_regular_file(real, ec2))
-        out.push_back(entry.lexically_relative(base).generic_string());
-    }
-  }
+  WalkVisitor visit;
+  // A tournament's games/ directory holds hundreds of game directories and no report.
+  visit.enter = [](const fs::path& dir) { return dir.filename() != "games"; };
+  visit.file = [&](const fs::path& base, const fs::path& entry, const fs::path&) {
+    if (entry.filename() == kReportName) out.push_back(entry.lexically_relative(base).generic_string());
+  };
+  auto walked = walk_inside(root, max_depth, skip, visit);
+  if (!walked) return tl::unexpected(walked.error());
   std::sort(out.begin(), out.end());
   return out;
 }
