@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "commands.h"
+#include "gliders/log/decision_log.h"
 #include "gliders/log/replay.h"
 #include "gliders/view/reports.h"
 #include "gliders/view/server.h"
@@ -21,6 +22,13 @@ namespace {
 // The converter behind /api/replay for rcg logs: the log module's reader and replay encoder.
 Result<void> convert_rcg(const std::filesystem::path& rcg, const std::filesystem::path& out) {
   return log::convert_rcg_to_replay(rcg.string(), out.string());
+}
+
+// What convert_rcg reads besides the rcg: the debug stream it attaches (part of the cache key).
+std::vector<std::filesystem::path> conversion_inputs(const std::filesystem::path& rcg) {
+  const std::string stream = log::decision_logs_next_to(rcg.string());
+  if (stream.empty()) return {};
+  return {stream};
 }
 
 }  // namespace
@@ -55,6 +63,7 @@ Run add_view(CLI::App& app) {
     o.host = opt->host;
     o.port = opt->port;
     o.max_depth = opt->depth;
+    o.conversion_inputs = conversion_inputs;
     o.cache_dir = opt->cache.empty() ? view::default_cache_dir() : std::filesystem::path(opt->cache);
     std::error_code ec;
     o.web_dir = opt->web.empty() ? view::default_web_dir(std::filesystem::read_symlink("/proc/self/exe", ec))

@@ -130,15 +130,44 @@ Result<fs::path> resolve_inside(const fs::path& root, const std::string& relativ
   return real;
 }
 
-fs::path cache_path(const fs::path& cache_dir, const fs::path& rcg) {
+namespace {
+
+// "path size mtime" of a file; a directory adds one such line per file in it, in name order
+// (the debug stream is a flat directory of .jsonl files); nothing for a missing path.
+void append_file_state(std::string& key, const fs::path& p) {
+  std::error_code size_ec, time_ec;
+  const auto size = fs::file_size(p, size_ec);
+  const auto mtime = fs::last_write_time(p, time_ec).time_since_epoch().count();
+  key += fmt::format("{}\n{}\n{}\n", p.string(), size_ec ? 0 : size, time_ec ? 0 : mtime);
+}
+
+void append_input_state(std::string& key, const fs::path& input) {
+  std::error_code ec;
+  if (!fs::is_directory(input, ec)) {
+    if (fs::exists(input, ec)) append_file_state(key, input);
+    return;
+  }
+  std::vector<fs::path> files;
+  for (fs::directory_iterator it(input, ec), end; !ec && it != end; it.increment(ec))
+    if (it->is_regular_file(ec)) files.push_back(it->path());
+  std::sort(files.begin(), files.end());
+  key += input.string() + "/\n";
+  for (const auto& f : files) append_file_state(key, f);
+}
+
+}  // namespace
+
+fs::path cache_path(const fs::path& cache_dir, const fs::path& rcg, const std::vector<fs::path>& inputs) {
   std::error_code ec;
   fs::path real = fs::canonical(rcg, ec);
   if (ec) real = rcg;
   std::error_code size_ec, time_ec;
   const auto size = fs::file_size(real, size_ec);
   const auto mtime = fs::last_write_time(real, time_ec).time_since_epoch().count();
+  std::string key = fmt::format("{}\n{}\n{}", real.string(), size_ec ? 0 : size, time_ec ? 0 : mtime);
+  // Without inputs the key (and so the cache name) is what it was before inputs existed.
+  for (const auto& input : inputs) append_input_state(key, input);
   // FNV-1a 64: stable across builds and runs, unlike std::hash.
-  const std::string key = fmt::format("{}\n{}\n{}", real.string(), size_ec ? 0 : size, time_ec ? 0 : mtime);
   std::uint64_t h = 14695981039346656037ull;
   for (unsigned char c : key) {
     h ^= c;

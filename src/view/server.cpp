@@ -74,7 +74,8 @@ struct Server::Impl {
 
   Result<fs::path> replay_for(const fs::path& file) {
     if (classify(file) == FileKind::Replay) return file;
-    const fs::path cached = cache_path(options.cache_dir, file);
+    const fs::path cached =
+        cache_path(options.cache_dir, file, options.conversion_inputs ? options.conversion_inputs(file) : std::vector<fs::path>{});
     std::lock_guard<std::mutex> lock(convert_mutex);
     std::error_code ec;
     if (fs::is_regular_file(cached, ec)) return cached;

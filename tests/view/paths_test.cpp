@@ -127,5 +127,31 @@ TEST(CachePath, DependsOnFileAndContent) {
   EXPECT_NE(ca, cache_path(d.path() / "c", a));
 }
 
+TEST(CachePath, DependsOnTheConversionInputs) {
+  TempDir d;
+  const auto rcg = d.write("g.rcg", "log");
+  const fs::path cache = d.path() / "c";
+  const fs::path dir = d.path() / "g.debug", file = d.path() / "g.debug.jsonl";
+  const fs::path plain = cache_path(cache, rcg);
+  EXPECT_EQ(plain, cache_path(cache, rcg, {dir}));  // a missing input counts as none
+
+  d.write("g.debug/a-l-1.jsonl", "1");
+  const fs::path one = cache_path(cache, rcg, {dir});
+  EXPECT_NE(one, plain);
+  EXPECT_EQ(one, cache_path(cache, rcg, {dir}));
+  EXPECT_EQ(one.filename().string().rfind("g-", 0), 0u);
+
+  d.write("g.debug/a-l-2.jsonl", "2");  // another player's file
+  const fs::path two = cache_path(cache, rcg, {dir});
+  EXPECT_NE(two, one);
+  d.write("g.debug/a-l-2.jsonl", "22");  // rewritten
+  EXPECT_NE(cache_path(cache, rcg, {dir}), two);
+  fs::remove_all(dir);
+  EXPECT_EQ(cache_path(cache, rcg, {dir}), plain);
+
+  d.write("g.debug.jsonl", "1");  // a single-file stream
+  EXPECT_NE(cache_path(cache, rcg, {file}), plain);
+}
+
 }  // namespace
 }  // namespace gliders::view

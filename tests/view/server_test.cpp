@@ -34,6 +34,11 @@ class ServerTest : public ::testing::Test {
     o.web_dir = outer_.path() / "web";
     o.cache_dir = outer_.path() / "cache";
     o.port = 0;
+    // As `gliders view`: the debug stream directory next to a log feeds its conversion.
+    o.conversion_inputs = [](const fs::path& rcg) {
+      const fs::path stream = rcg.parent_path() / (rcg.stem().string() + ".debug");
+      return fs::is_directory(stream) ? std::vector<fs::path>{stream} : std::vector<fs::path>{};
+    };
     server_ = std::make_unique<Server>(o, [this](const fs::path& rcg, const fs::path& out) -> Result<void> {
       ++conversions_;
       if (rcg.filename() == "broken.rcg") return fail(rcg.string(), 0, "not an rcg");
@@ -113,6 +118,25 @@ TEST_F(ServerTest, ServesReplaysAndConvertsLogsOnceIntoTheCache) {
   EXPECT_EQ(again->body, "CONVERTED:one.rcg");
   EXPECT_EQ(conversions_, 1);
   EXPECT_TRUE(fs::exists(cache_path(outer_.path() / "cache", outer_.path() / "root/games/one.rcg")));
+}
+
+TEST_F(ServerTest, ADebugStreamAddedLaterIsConvertedAgain) {
+  auto first = get("/api/replay?path=games%2Fone.rcg");
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->status, 200);
+  EXPECT_EQ(conversions_, 1);
+  outer_.write("root/games/one.debug/base-l-7.jsonl", "{}\n");
+  auto with_stream = get("/api/replay?path=games%2Fone.rcg");
+  ASSERT_TRUE(with_stream);
+  EXPECT_EQ(with_stream->status, 200);
+  EXPECT_EQ(conversions_, 2);
+  auto again = get("/api/replay?path=games%2Fone.rcg");
+  ASSERT_TRUE(again);
+  EXPECT_EQ(conversions_, 2);
+  outer_.write("root/games/one.debug/base-l-7.jsonl", "{}\n{}\n");  // the stream rewritten
+  auto rewritten = get("/api/replay?path=games%2Fone.rcg");
+  ASSERT_TRUE(rewritten);
+  EXPECT_EQ(conversions_, 3);
 }
 
 TEST_F(ServerTest, FailedConversionIs500AndNotCached) {

@@ -47,9 +47,14 @@ Result<fs::path> resolve_inside(const fs::path& root, const std::string& relativ
 /// Writes the replay of rcg log `rcg` (plain or gzip) to the file `out`.
 using Converter = std::function<Result<void>(const fs::path& rcg, const fs::path& out)>;
 
-/// Where the converted replay of `rcg` is cached: `cache_dir`/<hash of canonical path, size and
-/// mtime><first replay extension>. A changed log therefore gets a new cache entry.
-fs::path cache_path(const fs::path& cache_dir, const fs::path& rcg);
+/// The other files a conversion of `rcg` reads (the decision debug stream next to it: a
+/// `.jsonl` file or a directory of them); empty when there are none.
+using ConversionInputs = std::function<std::vector<fs::path>(const fs::path& rcg)>;
+
+/// Where the converted replay of `rcg` is cached: `cache_dir`/<hash of the canonical path, size
+/// and mtime of the rcg and of each input (a directory: of each file in it)><first replay
+/// extension>. A changed log, or a stream added, removed or rewritten, gets a new cache entry.
+fs::path cache_path(const fs::path& cache_dir, const fs::path& rcg, const std::vector<fs::path>& inputs = {});
 
 struct ServerOptions {
   fs::path root;        ///< directory whose logs are served
@@ -58,6 +63,7 @@ struct ServerOptions {
   std::string host = "127.0.0.1";
   int port = 8080;      ///< 0 picks a free port
   int max_depth = 6;    ///< directory levels searched below root
+  ConversionInputs conversion_inputs;  ///< part of the cache key of each rcg (none when unset)
 };
 
 /// The HTTP server. Routes:
