@@ -6,6 +6,7 @@
 #include "gliders/agent/action_trace.h"
 #include "gliders/agent/debug_stream.h"
 #include "gliders/agent/decision.h"
+#include "gliders/agent/goalie.h"
 #include "gliders/agent/setplay.h"
 #include "skills_test_support.h"
 
@@ -120,17 +121,19 @@ TEST(DecisionTrace, TheirSetPlayTracesTheSetPlayPosition) {
   EXPECT_EQ(t.chosen.state.tactic, Tactic::Home);
 }
 
-TEST(DecisionTrace, GoalieAndChaseAimAtTheBall) {
+TEST(DecisionTrace, GoalieTracesItsPosition) {
   BaseBrain g;
-  Scene s = make_scene({-50, 0}, 0.0, {-49.2, 0.3}, {-0.5, 0.0});
-  s.self.unum = 1;
+  Scene s = make_scene({-50, 8}, 0.0, {-10, 15});  // far from his place for a ball up the field
   s.self.goalie = true;
-  s.opponents.push_back(player(Team::Theirs, 9, {-45, 0}));
-  ASSERT_EQ(g.decide(s).body, BodyCommand::Catch);
+  s.self.unum = 1;
+  const Act a = g.decide(s);
+  ASSERT_EQ(a.label.rfind("goalie_position", 0), 0u) << a.label;
   EXPECT_EQ(g.trace()->role, "goalie");
-  EXPECT_EQ(g.trace()->chosen.tactic, "ball");
-  EXPECT_EQ(g.trace()->chosen.target, s.ball.pos);
+  EXPECT_EQ(g.trace()->chosen.target, goalie_position(s));
+  EXPECT_EQ(g.trace()->chosen.state.tactic, Tactic::Home);
+}
 
+TEST(DecisionTrace, ChaseAimsAtTheBall) {
   BaseBrain c;
   Scene i = make_scene({0, 0}, 0.0, {5, 3}, {-0.3, 0.0});
   i.teammates.push_back(player(Team::Ours, 9, {20, 10}));
@@ -138,6 +141,8 @@ TEST(DecisionTrace, GoalieAndChaseAimAtTheBall) {
   ASSERT_EQ(a.label.rfind("intercept", 0), 0u) << a.label;
   EXPECT_EQ(c.trace()->role, "chase");
   EXPECT_EQ(c.trace()->chosen.kind, a.label);
+  EXPECT_EQ(c.trace()->chosen.tactic, "ball");
+  EXPECT_EQ(c.trace()->chosen.target, i.ball.pos);
 }
 
 TEST(DecisionTrace, PenaltyTakerTraceIsInOurFrame) {
