@@ -121,6 +121,10 @@ bool other_player_at_ball(const Scene& s, double margin) {
   return false;
 }
 
+SetPlayState set_play_state(const BaseMemory& m) {
+  return {m.mode_cycles, m.setplay_kicked, m.setplay_kicked && m.dashed_since_kick};
+}
+
 }  // namespace
 
 void BaseBrain::remember(const Scene& s) {
@@ -147,7 +151,11 @@ void BaseBrain::remember(const Scene& s) {
       const Vec2 expected = *mem_.prev_ball_vel * s.sp.ball_decay;
       touched = (s.ball.vel - expected).r() > 0.3 + 0.1 * s.ball.vel.r() && other_player_at_ball(s, 0.8);
     }
-    if (touched || mem_.lock_cycles > 300) {
+    // our restart other than a goal kick still on two cycles after our kick: the kick missed
+    // the ball (any kick of the restart makes it play_on), so there is no second touch yet
+    const bool kick_missed = !s.mode.is_play_on() && s.mode.type != PlayModeType::GoalKick &&
+                             set_play_kicker(s.mode) == Team::Ours && mem_.lock_cycles >= 2;
+    if (touched || kick_missed || mem_.lock_cycles > 300) {
       mem_.setplay_kicked = false;
       mem_.dashed_since_kick = false;
     }
@@ -189,8 +197,8 @@ Act BaseBrain::decide(const Scene& s) {
   } else if (s.mode.is_play_on() || kicker == Team::Neutral) {
     a = play_on(s);
   } else if (kicker == Team::Ours) {
-    if (set_play_taker(s) == s.self.unum) {
-      a = set_play_taker_action(s, mem_.mode_cycles);
+    if (set_play_takes(s, set_play_state(mem_))) {
+      a = set_play_taker_action(s, set_play_state(mem_));
     } else if (s.mode.type == PlayModeType::KickOff) {
       if (auto t = turn_to_point(s, s.ball.pos, 10.0)) a = t->named("kick_off_wait");
     } else {
@@ -222,6 +230,7 @@ void BaseBrain::after_decision(const Scene& s, Act& a) {
     a = Act{}.named("no_double_touch");
     if (auto t = turn_to_point(s, s.ball.pos, 10.0)) a = t->named("no_double_touch");
   }
+  if (mem_.setplay_kicked && mem_.dashed_since_kick) a = keep_clear_of_ball(s, a);  // a contact is a touch
   if (a.body == BodyCommand::Kick && !s.mode.is_play_on() && set_play_kicker(s.mode) == Team::Ours) {
     mem_.setplay_kicked = true;
     mem_.dashed_since_kick = false;
@@ -360,7 +369,7 @@ Act BaseBrain::goalie(const Scene& s) {
       GoalieFreeKickState st{mem_.mode_cycles, mem_.goalie_moves};
       return goalie_free_kick(s, st);
     }
-    if (set_play_taker(s) == s.self.unum) return set_play_taker_action(s, mem_.mode_cycles);
+    if (set_play_takes(s, set_play_state(mem_))) return set_play_taker_action(s, set_play_state(mem_));
   }
   if (s.mode.is_play_on() || kicker == Team::Neutral || is_penalty_mode(s.mode)) {
     if (auto c = goalie_catch(s, mem_.last_toucher == Team::Ours && !is_penalty_mode(s.mode))) return *c;

@@ -243,8 +243,10 @@ void WorldModel::new_cycle(int cycle) {
 }
 
 void WorldModel::predict_objects() {
-  // Ball: one step of free motion unless it is held or play is stopped.
-  const bool frozen = !mode_.is_play_on() && mode_.type != PlayModeType::Unknown;
+  // Ball: one step of free motion unless it is held or play is stopped. A goal kick stays on
+  // while the kicked ball rolls through the penalty area: the ball is not frozen then.
+  const bool frozen = !mode_.is_play_on() && mode_.type != PlayModeType::Unknown &&
+                      mode_.type != PlayModeType::GoalKick;
   if (ball_.pos_count < kUnknownCount) {
     if (!frozen || ball_.vel.r() > 0.0) {
       ball_.pos += ball_.vel;

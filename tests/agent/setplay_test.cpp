@@ -2,6 +2,8 @@
 // never touches the ball again after dashing.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "gliders/agent/decision.h"
 #include "gliders/agent/setplay.h"
 #include "skills_test_support.h"
@@ -59,6 +61,157 @@ TEST(SetPlay, GoalKickPassMustLeaveTheArea) {
   p.target = {-30.0, 9.16};
   p.first_speed = 1.0;  // rests about 17 m ahead: x = -30.5, out by more than the margin
   EXPECT_TRUE(leaves_own_area(s, p));
+}
+
+Scene our_goal_kick_scene(Vec2 self, bool goalie) {
+  Scene s = make_scene(self, 0.0, {-47.0, 9.16});
+  s.self.unum = goalie ? 1 : 2;
+  s.self.goalie = goalie;
+  s.mode.type = PlayModeType::GoalKick;
+  s.mode.side = Team::Ours;
+  s.mode.raw = "goal_kick_l";
+  s.teammates.push_back(player(Team::Ours, 3, {-30.0, -12.0}));
+  s.teammates.push_back(player(Team::Ours, 6, {-20.0, 5.0}));
+  s.opponents.push_back(player(Team::Theirs, 9, {-34.0, 0.0}));
+  s.opponents.push_back(player(Team::Theirs, 10, {-33.0, 18.0}));
+  return s;
+}
+
+bool in_our_area(Vec2 p) { return p.x < -kPenaltyAreaX && std::fabs(p.y) < kPenaltyAreaHalfWidth; }
+
+/// Plays our goal kick with `b` deciding for self until the ball leaves the area (the mode
+/// becomes play_on) or drop_ball_time runs out; checks that self never kicks after a dash
+/// that followed its own kick (the free-kick fault). Returns the cycles the mode lasted.
+int play_goal_kick(Scene& s, BaseBrain& b, int& kicks) {
+  bool kicked = false, dashed_after_kick = false;
+  for (int i = 0; i < s.sp.drop_ball_time; ++i) {
+    if (!in_our_area(s.ball.pos)) return i;
+    const Act a = b.decide(s);
+    if (a.body == BodyCommand::Kick) {
+      EXPECT_FALSE(dashed_after_kick) << "second touch after a dash at cycle " << i << " " << a.label;
+      kicked = true;
+      ++kicks;
+    }
+    if (a.body == BodyCommand::Dash && kicked) dashed_after_kick = true;
+    simulate(s, a);
+  }
+  return s.sp.drop_ball_time;
+}
+
+TEST(SetPlay, GoalieTakesTheGoalKickWithOneKickOutOfTheArea) {
+  for (const Vec2 start : {Vec2{-50.0, 2.0}, Vec2{-46.0, 12.0}, Vec2{-51.0, 15.0}}) {
+    Scene s = our_goal_kick_scene(start, true);
+    BaseBrain b;
+    int kicks = 0;
+    const int cycles = play_goal_kick(s, b, kicks);
+    EXPECT_LT(cycles, s.sp.drop_ball_time / 2) << start.x << "," << start.y;
+    EXPECT_EQ(kicks, 1) << "one kick sends the ball out, from " << start.x << "," << start.y;
+  }
+}
+
+TEST(SetPlay, GoalKickTakerDoesNotDashWhileItsBallIsInTheArea) {
+  // the goalie has kicked; the ball rolls slowly away from it, still in the area
+  Scene s = our_goal_kick_scene({-47.4, 9.0}, true);
+  BaseBrain b;
+  const Act first = b.decide(s);  // at the ball on its spot: wait
+  EXPECT_NE(first.body, BodyCommand::Kick);
+  for (int i = 0; i < 20; ++i) simulate(s, b.decide(s));
+  ASSERT_TRUE(b.memory().setplay_kicked);
+  s.ball.pos = {-44.0, 10.0};  // as if the kick had been a poor one
+  s.ball.vel = {0.2, 0.0};
+  for (int i = 0; i < 20; ++i) {
+    const Act a = b.decide(s);
+    EXPECT_NE(a.body, BodyCommand::Dash) << a.label;
+    EXPECT_NE(a.body, BodyCommand::Kick) << a.label;
+    simulate(s, a);
+  }
+  EXPECT_FALSE(b.memory().dashed_since_kick);
+}
+
+TEST(SetPlay, FieldPlayerFinishesAGoalKickLyingInTheArea) {
+  // the goalie kicked short and stands: the nearest field player (self, 2) plays the ball out
+  for (const Vec2 ball : {Vec2{-42.0, 14.0}, Vec2{-45.5, 9.5}, Vec2{-38.0, -5.0}}) {
+    Scene s = our_goal_kick_scene({-32.0, 12.0}, false);
+    auto g = player(Team::Ours, 1, {-49.0, 9.0});
+    g.goalie = true;
+    s.teammates.push_back(g);
+    s.ball.pos = ball;
+    BaseBrain b;
+    // the ball lies away from its spot (or, on the spot, the goalie has not kicked for long)
+    int kicks = 0;
+    for (int i = 0; i < 50; ++i) b.decide(s);
+    const int cycles = play_goal_kick(s, b, kicks);
+    EXPECT_LT(cycles, 45) << ball.x << "," << ball.y;
+    EXPECT_GE(kicks, 1);
+  }
+}
+
+TEST(SetPlay, FinisherOnlyForABallThatStaysInTheArea) {
+  Scene s = our_goal_kick_scene({-32.0, 12.0}, false);
+  EXPECT_FALSE(goal_kick_needs_finisher(s, 10));  // on its spot: the goalie's
+  EXPECT_TRUE(goal_kick_needs_finisher(s, 60));   // ... unless he has not kicked for long
+  s.ball.pos = {-41.0, 9.5};
+  s.ball.vel = {1.2, 0.0};  // rolls out
+  EXPECT_FALSE(goal_kick_needs_finisher(s, 20));
+  s.ball.vel = {0.2, 0.0};  // stops in the area
+  EXPECT_TRUE(goal_kick_needs_finisher(s, 20));
+  s.mode.side = Team::Theirs;
+  EXPECT_FALSE(goal_kick_needs_finisher(s, 20));
+}
+
+TEST(SetPlay, MissedSetPlayKickDoesNotLockTheTaker) {
+  // the kick went out but the mode stayed kick_in (the ball was not kickable for the server):
+  // the taker walks to the ball again and must still be allowed to kick it
+  Scene s = kick_in_scene(Team::Ours);
+  s.teammates.push_back(player(Team::Ours, 9, {25, 22}));
+  s.self.pos = s.ball.pos + Vec2{-0.5, 0.0};
+  BaseBrain b;
+  bool kicked = false;
+  for (int i = 0; i < 40 && !kicked; ++i) kicked = b.decide(s).body == BodyCommand::Kick;
+  ASSERT_TRUE(kicked);
+  s.ball.pos = s.self.pos + Vec2{3.0, 0.0};  // the ball is out of reach: walk there
+  int kicks_after = 0;
+  for (int i = 0; i < 40; ++i) {
+    const Act a = b.decide(s);
+    kicks_after += a.body == BodyCommand::Kick ? 1 : 0;
+    if (a.body == BodyCommand::Kick) break;
+    s.ball.vel = {};
+    simulate(s, a);
+  }
+  EXPECT_EQ(kicks_after, 1);
+}
+
+TEST(SetPlay, LockedTakerKeepsClearOfTheBall) {
+  // after the kick-in and a dash the taker may not touch the ball, a collision included
+  Scene s = kick_in_scene(Team::Ours);
+  s.teammates.push_back(player(Team::Ours, 9, {25, 22}));
+  s.self.pos = s.ball.pos + Vec2{-0.5, 0.0};
+  BaseBrain b;
+  bool kicked = false;
+  for (int i = 0; i < 40 && !kicked; ++i) kicked = b.decide(s).body == BodyCommand::Kick;
+  ASSERT_TRUE(kicked);
+  s.mode.type = PlayModeType::PlayOn;
+  s.mode.side = Team::Neutral;
+  s.mode.raw = "play_on";
+  s.ball.pos = {-10.0, 10.0};  // the kick went away; the taker runs back to the formation
+  s.ball.vel = {};
+  for (int i = 0; i < 5; ++i) simulate(s, b.decide(s));
+  ASSERT_TRUE(b.memory().dashed_since_kick);
+  const double contact = s.self_type.player_size + s.sp.ball_size;
+  for (const double ball_speed : {0.0, 0.5, 1.0}) {
+    // ... and the ball lies (or rolls at him) on his way
+    const Vec2 ahead = Vec2::polar(1.0, s.self.body);
+    s.ball.pos = s.self.pos + ahead * 2.0 + Vec2{0.0, 0.1};
+    s.ball.vel = ahead * -ball_speed;
+    double closest = 1e9;
+    for (int i = 0; i < 12; ++i) {
+      const Act a = b.decide(s);
+      EXPECT_NE(a.body, BodyCommand::Kick);
+      simulate(s, a);
+      closest = std::min(closest, s.self.pos.dist(s.ball.pos));
+    }
+    EXPECT_GT(closest, contact) << "ball speed " << ball_speed;
+  }
 }
 
 TEST(SetPlay, WaitIsWellBelowDropBallTime) {
