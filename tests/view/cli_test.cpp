@@ -1,5 +1,6 @@
 // `gliders view` as a process: it prints its address for --port 0, serves the list and a
-// converted replay, refuses a path outside its directory, and exits 0 on SIGTERM.
+// converted replay, refuses a path outside its directory, and exits 0 on SIGTERM; a debug
+// stream written after the first view of its log is attached at the next request.
 #include <gtest/gtest.h>
 #include <httplib.h>
 #include <signal.h>
@@ -104,6 +105,50 @@ TEST(ViewCommand, ServesAndStopsOnSigterm) {
   child.pid = -1;
   EXPECT_TRUE(WIFEXITED(status));
   EXPECT_EQ(WEXITSTATUS(status), 0);
+}
+
+// The stream a log's conversion attaches is part of the cache key: written after the first
+// view, it is there at the next request (no `touch LOG.rcg` needed).
+TEST(ViewCommand, ADebugStreamWrittenAfterTheFirstViewIsAttached) {
+  const fs::path fixtures = GLIDERS_FIXTURES;
+  if (!fs::is_regular_file(fixtures / "rcg/v6-text-short.rcg.gz")) GTEST_SKIP() << "fixtures not found";
+  gliders::view::test::TempDir tmp;
+  fs::create_directories(tmp.path() / "root");
+  fs::copy_file(fixtures / "rcg/v6-text-short.rcg.gz", tmp.path() / "root/g.rcg.gz");
+  const std::string root = (tmp.path() / "root").string(), cache = (tmp.path() / "cache").string();
+  int pipefd[2];
+  ASSERT_EQ(pipe(pipefd), 0);
+  Child child;
+  child.pid = fork();
+  ASSERT_GE(child.pid, 0);
+  if (child.pid == 0) {
+    dup2(pipefd[1], 1);
+    close(pipefd[0]);
+    close(pipefd[1]);
+    execl(GLIDERS_BIN, GLIDERS_BIN, "view", root.c_str(), "--host", "127.0.0.1", "--port", "0", "--cache",
+          cache.c_str(), static_cast<char*>(nullptr));
+    _exit(127);
+  }
+  close(pipefd[1]);
+  child.out_fd = pipefd[0];
+  const int port = read_port(child.out_fd);
+  ASSERT_GT(port, 0) << "no address printed";
+  httplib::Client c("127.0.0.1", port);
+  c.set_read_timeout(60);
+  auto plain = c.Get("/api/replay?path=g.rcg.gz");
+  ASSERT_TRUE(plain);
+  ASSERT_EQ(plain->status, 200) << plain->body;
+
+  tmp.write("root/g.debug/base-l-7.jsonl",
+            R"({"t":2,"side":"l","unum":7,"role":"position","chosen":{"kind":"home","x":-10.0,"y":5.0}})"
+            "\n");
+  auto with_stream = c.Get("/api/replay?path=g.rcg.gz");
+  ASSERT_TRUE(with_stream);
+  ASSERT_EQ(with_stream->status, 200) << with_stream->body;
+  EXPECT_GT(with_stream->body.size(), plain->body.size()) << "the decision section was not attached";
+  int entries = 0;
+  for (const auto& e : fs::directory_iterator(cache)) entries += e.path().extension() == ".glr";
+  EXPECT_EQ(entries, 2) << "one cache entry without the stream, one with it";
 }
 
 }  // namespace
