@@ -9,6 +9,7 @@
 #include <regex>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "e2e_support.h"
@@ -39,12 +40,12 @@ struct Processes {
   }
 };
 
-std::vector<std::string> server_args(int port, const fs::path& logs) {
+std::vector<std::string> server_args(int port, const fs::path& logs, int half_time = 5) {
   return {GLIDERS_BIN, "server", "--seed", "3", "--quiet",
           "server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(port + 1),
           "server::olcoach_port=" + std::to_string(port + 2), "server::synch_mode=true",
           "server::auto_mode=true", "server::kick_off_wait=1", "server::connect_wait=100",
-          "server::half_time=5", "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false",
+          "server::half_time=" + std::to_string(half_time), "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false",
           "server::game_log_dir=" + logs.string(), "server::text_log_dir=" + logs.string(),
           "server::game_log_dated=false", "server::text_log_dated=false"};
 }
@@ -125,6 +126,34 @@ TEST(PlayerDebugStream, NetworkPlayersWriteTheirStream) {
       << convert_out;
   EXPECT_GE(std::stoul(m[1].str()), 3u * 90u) << convert_out;
   EXPECT_TRUE(fs::exists(glr));
+}
+
+// A player stopped by SIGTERM in the middle of a game (as a tournament stops its teams) leaves
+// complete lines: the buffered stream is flushed when it exits.
+TEST(PlayerDebugStream, StoppedPlayerLeavesCompleteLines) {
+  TempDir tmp;
+  const int port = e2e::free_ports(27000 + static_cast<int>(getpid() % 300) * 10, 3, false);
+  ASSERT_GT(port, 0);
+  const fs::path logs = tmp.path / "logs", debug = tmp.path / "debug";
+  fs::create_directories(logs);
+  Processes procs;
+  procs.pids.push_back(e2e::start(server_args(port, logs, 300), tmp.path / "server.out"));
+  const pid_t player = e2e::start(player_args(port, "base", false, debug), tmp.path / "player.out");
+  procs.pids.push_back(player);
+  // The file is opened at the first traced decision; wait (bounded) until it is there.
+  const fs::path file = debug / "dbg-l-1.jsonl";
+  for (int i = 0; i < 500 && !fs::exists(file); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  ASSERT_TRUE(fs::exists(file)) << e2e::read_text(tmp.path / "player.out");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));  // a few cycles more
+  e2e::stop(player);
+  procs.pids.back() = -1;
+
+  const std::string text = e2e::read_text(file);
+  ASSERT_FALSE(text.empty());
+  EXPECT_EQ(text.back(), '\n');
+  const gliders::log::DecisionLogRead read = gliders::log::read_decision_logs(file.string());
+  for (const auto& err : read.errors) ADD_FAILURE() << err.to_string();
+  EXPECT_FALSE(read.records.empty());
 }
 
 }  // namespace
