@@ -77,7 +77,7 @@ class BaseBrain : public Brain {
   void after_decision(const Scene& s, Act& a);
   BaseConfig cfg_;
   BaseMemory mem_;
-  DecisionTrace trace_;  ///< filled by the holder search and the positioning, cleared per think
+  DecisionTrace trace_;  ///< every decide() fills it (holder search, positioning, else action_trace.h)
 };
 
 std::unique_ptr<Brain> make_base_brain(BaseConfig cfg = {});
