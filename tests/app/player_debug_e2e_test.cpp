@@ -40,7 +40,7 @@ struct Processes {
   }
 };
 
-std::vector<std::string> server_args(int port, const fs::path& logs, int half_time = 5) {
+std::vector<std::string> server_args(int port, const fs::path& logs, int half_time) {
   return {GLIDERS_BIN, "server", "--seed", "3", "--quiet",
           "server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(port + 1),
           "server::olcoach_port=" + std::to_string(port + 2), "server::synch_mode=true",
@@ -57,15 +57,29 @@ std::vector<std::string> player_args(int port, const std::string& policy, bool g
   return a;
 }
 
-TEST(PlayerDebugStream, NetworkPlayersWriteTheirStream) {
+// A temporary directory with logs/ (the server's) and debug/ (the players' streams), a free port
+// block for the server, and the processes, stopped at the end.
+class PlayerDebugStream : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    port = e2e::free_ports(24000 + static_cast<int>(getpid() % 300) * 10, 3, false);
+    ASSERT_GT(port, 0);
+    fs::create_directories(logs);
+  }
+  pid_t start_server(int half_time) {
+    const pid_t pid = e2e::start(server_args(port, logs, half_time), tmp.path / "server.out");
+    procs.pids.push_back(pid);
+    return pid;
+  }
+
   TempDir tmp;
-  const int port = e2e::free_ports(24000 + static_cast<int>(getpid() % 300) * 10, 3, false);
-  ASSERT_GT(port, 0);
+  int port = 0;
   const fs::path logs = tmp.path / "logs", debug = tmp.path / "debug";
-  fs::create_directories(logs);
   Processes procs;
-  const pid_t server = e2e::start(server_args(port, logs), tmp.path / "server.out");
-  procs.pids.push_back(server);
+};
+
+TEST_F(PlayerDebugStream, NetworkPlayersWriteTheirStream) {
+  const pid_t server = start_server(5);
   // The players retry their init until the server answers: no wait for the bind is needed.
   const std::vector<std::pair<std::string, bool>> players = {{"base", true}, {"base", false}, {"gliders", false}};
   for (const auto& [policy, goalie] : players)
@@ -130,14 +144,8 @@ TEST(PlayerDebugStream, NetworkPlayersWriteTheirStream) {
 
 // A player stopped by SIGTERM in the middle of a game (as a tournament stops its teams) leaves
 // complete lines: the buffered stream is flushed when it exits.
-TEST(PlayerDebugStream, StoppedPlayerLeavesCompleteLines) {
-  TempDir tmp;
-  const int port = e2e::free_ports(27000 + static_cast<int>(getpid() % 300) * 10, 3, false);
-  ASSERT_GT(port, 0);
-  const fs::path logs = tmp.path / "logs", debug = tmp.path / "debug";
-  fs::create_directories(logs);
-  Processes procs;
-  procs.pids.push_back(e2e::start(server_args(port, logs, 300), tmp.path / "server.out"));
+TEST_F(PlayerDebugStream, StoppedPlayerLeavesCompleteLines) {
+  start_server(300);
   const pid_t player = e2e::start(player_args(port, "base", false, debug), tmp.path / "player.out");
   procs.pids.push_back(player);
   // The file is opened at the first traced decision; wait (bounded) until it is there.

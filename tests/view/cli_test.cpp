@@ -53,27 +53,31 @@ int read_port(int fd) {
   return -1;
 }
 
-TEST(ViewCommand, ServesAndStopsOnSigterm) {
-  const fs::path fixtures = GLIDERS_FIXTURES;
-  if (!fs::is_directory(fixtures / "rcg")) GTEST_SKIP() << "fixtures not found";
-  gliders::view::test::TempDir tmp;
-  const std::string cache = (tmp.path() / "cache").string();
+// Starts `gliders view ROOT --port 0 --cache CACHE` with its stdout on a pipe and returns the
+// port it prints (-1 when it did not start or print one).
+int start_view(Child& child, const std::string& root, const std::string& cache) {
   int pipefd[2];
-  ASSERT_EQ(pipe(pipefd), 0);
-  Child child;
+  if (pipe(pipefd) != 0) return -1;
   child.pid = fork();
-  ASSERT_GE(child.pid, 0);
   if (child.pid == 0) {
     dup2(pipefd[1], 1);
     close(pipefd[0]);
     close(pipefd[1]);
-    execl(GLIDERS_BIN, GLIDERS_BIN, "view", fixtures.c_str(), "--host", "127.0.0.1", "--port", "0", "--cache",
+    execl(GLIDERS_BIN, GLIDERS_BIN, "view", root.c_str(), "--host", "127.0.0.1", "--port", "0", "--cache",
           cache.c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
   close(pipefd[1]);
   child.out_fd = pipefd[0];
-  const int port = read_port(child.out_fd);
+  return child.pid > 0 ? read_port(child.out_fd) : -1;
+}
+
+TEST(ViewCommand, ServesAndStopsOnSigterm) {
+  const fs::path fixtures = GLIDERS_FIXTURES;
+  if (!fs::is_directory(fixtures / "rcg")) GTEST_SKIP() << "fixtures not found";
+  gliders::view::test::TempDir tmp;
+  Child child;
+  const int port = start_view(child, fixtures.string(), (tmp.path() / "cache").string());
   ASSERT_GT(port, 0) << "no address printed";
 
   httplib::Client c("127.0.0.1", port);
@@ -116,33 +120,19 @@ TEST(ViewCommand, ADebugStreamWrittenAfterTheFirstViewIsAttached) {
   fs::create_directories(tmp.path() / "root");
   fs::copy_file(fixtures / "rcg/v6-text-short.rcg.gz", tmp.path() / "root/g.rcg.gz");
   const std::string root = (tmp.path() / "root").string(), cache = (tmp.path() / "cache").string();
-  int pipefd[2];
-  ASSERT_EQ(pipe(pipefd), 0);
   Child child;
-  child.pid = fork();
-  ASSERT_GE(child.pid, 0);
-  if (child.pid == 0) {
-    dup2(pipefd[1], 1);
-    close(pipefd[0]);
-    close(pipefd[1]);
-    execl(GLIDERS_BIN, GLIDERS_BIN, "view", root.c_str(), "--host", "127.0.0.1", "--port", "0", "--cache",
-          cache.c_str(), static_cast<char*>(nullptr));
-    _exit(127);
-  }
-  close(pipefd[1]);
-  child.out_fd = pipefd[0];
-  const int port = read_port(child.out_fd);
+  const int port = start_view(child, root, cache);
   ASSERT_GT(port, 0) << "no address printed";
-  httplib::Client c("127.0.0.1", port);
-  c.set_read_timeout(60);
-  auto plain = c.Get("/api/replay?path=g.rcg.gz");
+  httplib::Client client("127.0.0.1", port);
+  client.set_read_timeout(60);
+  auto plain = client.Get("/api/replay?path=g.rcg.gz");
   ASSERT_TRUE(plain);
   ASSERT_EQ(plain->status, 200) << plain->body;
 
   tmp.write("root/g.debug/base-l-7.jsonl",
             R"({"t":2,"side":"l","unum":7,"role":"position","chosen":{"kind":"home","x":-10.0,"y":5.0}})"
             "\n");
-  auto with_stream = c.Get("/api/replay?path=g.rcg.gz");
+  auto with_stream = client.Get("/api/replay?path=g.rcg.gz");
   ASSERT_TRUE(with_stream);
   ASSERT_EQ(with_stream->status, 200) << with_stream->body;
   EXPECT_GT(with_stream->body.size(), plain->body.size()) << "the decision section was not attached";
