@@ -24,10 +24,8 @@ Scene scene_from_world(const WorldModel& w) {
   s.self_type = s.default_type;
   for (const auto& t : types)
     if (t.id == w.self().type_id) s.self_type = t;
-  // Per-player types for Scene::type_of (teammates from the server, opponents from our coach)
-  // are available but not switched on yet: with them the set-play e2e (seed 11) gets a
-  // free-kick fault from BaseBrain's second-touch guard. Switch on: s.types = &types.
-  (void)types;
+  // per-player types for Scene::type_of: teammates' from the server, opponents' from our coach
+  s.types = &types;
   s.self = w.self();
   s.ball = w.ball();
   s.teammates = w.teammates();

@@ -1,9 +1,11 @@
-// The done-when test: a shortened match (3000 cycles) of our team against itself on our
-// simulator, all 22 players and both coaches, in the in-process fast mode with a fixed seed.
-// One match is played; the tests check its outcome and its rcl log:
+// The done-when test: shortened matches (3000 cycles) on our simulator, all 22 players
+// and both coaches, in the in-process fast mode: base vs base with seeds 1 and 2, gliders vs
+// base and base vs gliders with seeds 3 and 4 (the first seeds, not picked because they pass;
+// scripts/setplay_scan plays seeds 1-12 of base:base and gliders:base). Two matches per test,
+// run at once. The tests check each match's outcome and its rcl log:
 //  - no crash, every client connected to the end, no (error ...) / (warning ...) reply to any
 //    player or coach command, no unparsable server message;
-//  - goals are scored;
+//  - goals are scored (in one of the test's two matches at least);
 //  - every set play is restarted in time: no free-kick fault, no restart that ends in a drop
 //    ball, none that lasts drop_ball_time cycles.
 // The same match measures the world model against the simulator's own state (through the
@@ -19,10 +21,10 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <unistd.h>
+#include <utility>
 #include <vector>
-
-#include <zlib.h>
 
 #include "gliders/agent/coach_agent.h"
 #include "gliders/agent/player_agent.h"
@@ -30,15 +32,14 @@
 #include "gliders/agent/think_time.h"
 #include "gliders/server/match.h"
 #include "gliders/sim/world.h"
+#include "match_test_support.h"
 
 namespace gliders::agent {
 namespace {
 
 constexpr int kCycles = 3000;
-// Seeds of matches that pass today. Checked (3000 cycles): base vs base seeds 1-7 scored in 3,
-// and seed 5 had a stuck goal kick; gliders vs base seeds 1 and 3-7 a stuck corner kick in 1.
-constexpr std::uint64_t kBaseSeed = 4;
-constexpr std::uint64_t kGlidersSeed = 3;
+constexpr std::uint64_t kBaseSeed = 1;     // and 2
+constexpr std::uint64_t kGlidersSeed = 3;  // and 4, sides swapped
 
 // For exploring other seeds by hand (GLIDERS_E2E_SEED=5); the test's seed otherwise.
 std::uint64_t match_seed(std::uint64_t fallback) {
@@ -46,42 +47,7 @@ std::uint64_t match_seed(std::uint64_t fallback) {
   return s ? std::strtoull(s, nullptr, 10) : fallback;
 }
 
-std::string read_maybe_gz(const std::string& path) {
-  gzFile f = gzopen(path.c_str(), "rb");
-  if (!f) return {};
-  std::string out;
-  char buf[1 << 15];
-  int n;
-  while ((n = gzread(f, buf, sizeof buf)) > 0) out.append(buf, static_cast<std::size_t>(n));
-  gzclose(f);
-  return out;
-}
-
-struct ModeChange {
-  int time = 0;
-  std::string mode;
-};
-
-std::vector<ModeChange> referee_modes(const std::string& rcl) {
-  std::vector<ModeChange> out;
-  std::istringstream in(rcl);
-  std::string line;
-  while (std::getline(in, line)) {
-    const auto p = line.find("(referee ");
-    if (p == std::string::npos) continue;
-    ModeChange m;
-    m.time = std::stoi(line.substr(0, line.find(',')));
-    m.mode = line.substr(p + 9, line.find(')', p) - p - 9);
-    out.push_back(m);
-  }
-  return out;
-}
-
-bool is_restart(const std::string& m) {
-  for (const char* p : {"kick_off_", "kick_in_", "corner_kick_", "free_kick_", "goal_kick_", "indirect_free_kick_"})
-    if (m.rfind(p, 0) == 0) return true;
-  return false;
-}
+using testing::ModeChange;
 
 struct Quantiles {
   std::vector<double> v;
@@ -130,6 +96,7 @@ struct MatchOutcome {
   std::optional<server::MatchResult> result;
   std::string error;
   double seconds = 0.0;
+  std::uint64_t seed = 0;
   std::vector<ModeChange> modes;
   std::vector<TeamAgentStats> teams;
   int connected_at_end = 0;
@@ -163,17 +130,9 @@ void check_type_estimates(const sim::World& w, std::span<const std::unique_ptr<C
 
 MatchOutcome play(const std::string& left, const std::string& right, std::uint64_t seed) {
   MatchOutcome o;
-  const std::string dir = std::filesystem::temp_directory_path() /
-                          ("gliders-full-match-" + left + "-" + right + "-" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
-  server::MatchConfig cfg = server::MatchConfig::defaults();
-  cfg.sp.half_time = kCycles / 20;  // seconds of 10 cycles: kCycles / 2 cycles per half
-  cfg.sp.nr_normal_halfs = 2;
-  cfg.sp.nr_extra_halfs = 0;
-  cfg.sp.penalty_shoot_outs = false;
-  cfg.sp.game_log_dir = dir;
-  cfg.sp.text_log_dir = dir;
-  cfg.seed = match_seed(seed);
+  o.seed = seed;
+  const std::string dir = testing::match_log_dir("full-match-" + left + "-" + right + "-" + std::to_string(seed));
+  server::MatchConfig cfg = testing::short_match_config(kCycles, dir, seed);
   cfg.observe = [&o](const sim::World& w, std::span<const std::unique_ptr<Client>> clients, bool finished) {
     measure_world_models(w, clients, o.wm);
     if (!finished) {
@@ -195,11 +154,11 @@ MatchOutcome play(const std::string& left, const std::string& right, std::uint64
     return o;
   }
   o.result = *r;
-  o.modes = referee_modes(read_maybe_gz(r->logs.rcl));
+  o.modes = testing::referee_modes(testing::read_maybe_gz(r->logs.rcl));
   std::filesystem::remove_all(dir);
 
-  std::printf("%s %d - %d %s, %d cycles in %.1f s wall\n", r->team_l.c_str(), r->score_l, r->score_r,
-              r->team_r.c_str(), r->cycles, o.seconds);
+  std::printf("seed %llu: %s %d - %d %s, %d cycles in %.1f s wall\n", static_cast<unsigned long long>(seed),
+              r->team_l.c_str(), r->score_l, r->score_r, r->team_r.c_str(), r->cycles, o.seconds);
   for (const auto& t : o.teams)
     std::printf("  %s: think time per cycle median %.3f p99 %.3f max %.3f ms wall, %.3f / %.3f / %.3f ms CPU (%lld thinks); "
                 "%lld errors %lld warnings\n",
@@ -222,14 +181,6 @@ MatchOutcome play(const std::string& left, const std::string& right, std::uint64
   return o;
 }
 
-// GLIDERS_E2E_LEFT / GLIDERS_E2E_RIGHT: other teams, for exploring by hand.
-const MatchOutcome& base_vs_base() {
-  const char* l = std::getenv("GLIDERS_E2E_LEFT");
-  const char* r = std::getenv("GLIDERS_E2E_RIGHT");
-  static const MatchOutcome o = play(l ? l : "base", r ? r : "base", kBaseSeed);
-  return o;
-}
-
 void expect_complete_and_legal(const MatchOutcome& o) {
   ASSERT_TRUE(o.result.has_value()) << o.error;
   EXPECT_EQ(o.result->cycles, kCycles);
@@ -249,65 +200,63 @@ void expect_complete_and_legal(const MatchOutcome& o) {
 
 void expect_restarts_in_time(const MatchOutcome& o) {
   ASSERT_TRUE(o.result.has_value()) << o.error;
-  const auto& modes = o.modes;
-  ASSERT_FALSE(modes.empty());
-  const int drop_ball_time = server::MatchConfig::defaults().sp.drop_ball_time;
-  std::map<std::string, int> counts;
-  int restarts = 0, late = 0, faults = 0, longest = 0;
-  std::string longest_mode;
-  for (std::size_t i = 0; i < modes.size(); ++i) {
-    const std::string& m = modes[i].mode;
-    counts[m.substr(0, m.find_last_of('_'))]++;
-    if (m.rfind("free_kick_fault", 0) == 0) {
-      ++faults;
-      std::printf("  fault: %s at %d after %s at %d\n", m.c_str(), modes[i].time, i > 0 ? modes[i - 1].mode.c_str() : "",
-                  i > 0 ? modes[i - 1].time : 0);
-    }
-    if (!is_restart(m) || i + 1 >= modes.size()) continue;
-    ++restarts;
-    const int dur = modes[i + 1].time - modes[i].time;
-    if (dur > longest) {
-      longest = dur;
-      longest_mode = m + " at " + std::to_string(modes[i].time);
-    }
-    if (modes[i + 1].mode.rfind("drop_ball", 0) == 0) {
-      ++late;
-      std::printf("  stuck: %s at %d, then %s at %d\n", m.c_str(), modes[i].time, modes[i + 1].mode.c_str(), modes[i + 1].time);
-    }
-  }
-  std::printf("%d restarts, longest %d cycles (%s), %d became drop balls, %d free-kick faults\n", restarts, longest,
-              longest_mode.c_str(), late, faults);
-  for (const auto& [k, v] : counts) std::printf("  %s: %d\n", k.c_str(), v);
-  EXPECT_GT(restarts, 2);
-  EXPECT_EQ(late, 0);
-  EXPECT_EQ(faults, 0);
-  EXPECT_LT(longest, drop_ball_time) << longest_mode;
+  ASSERT_FALSE(o.modes.empty());
+  const testing::RestartSummary r = testing::summarise_restarts(o.modes);
+  EXPECT_GT(r.restarts, 2);
+  testing::expect_restarts_in_time(r, server::MatchConfig::defaults().sp.drop_ball_time);
 }
 
-// One test per match: ctest runs every TEST in its own process, and a match costs ~6 s of CPU.
-TEST(FullMatch, BaseVsBase) {
-  const auto& o = base_vs_base();
+int goals_in_log(const MatchOutcome& o) {
+  int n = 0;
+  for (const auto& m : o.modes) n += m.mode.rfind("goal_l", 0) == 0 || m.mode.rfind("goal_r", 0) == 0 ? 1 : 0;
+  return n;
+}
+
+/// The checks every match passes: complete, legal, restarted in time, goals as in the log.
+void expect_sound_match(const MatchOutcome& o) {
   ASSERT_TRUE(o.result.has_value()) << o.error;
   {
     SCOPED_TRACE("complete, no rejected commands");
     expect_complete_and_legal(o);
   }
   {
-    SCOPED_TRACE("goals are scored");
-    EXPECT_GE(o.result->score_l + o.result->score_r, 1);
-    int goals_in_log = 0;
-    for (const auto& m : o.modes)
-      goals_in_log += m.mode.rfind("goal_l", 0) == 0 || m.mode.rfind("goal_r", 0) == 0 ? 1 : 0;
-    EXPECT_EQ(goals_in_log, o.result->score_l + o.result->score_r);
-  }
-  {
     SCOPED_TRACE("set plays restarted in time");
+    std::printf("seed %llu, %s vs %s:\n", static_cast<unsigned long long>(o.seed), o.result->team_l.c_str(),
+                o.result->team_r.c_str());
     expect_restarts_in_time(o);
   }
+  EXPECT_EQ(goals_in_log(o), o.result->score_l + o.result->score_r);
+}
+
+/// Two matches at once, one on a second thread (each match's clients think on its own thread):
+/// the wall time of one match on two cores.
+std::pair<MatchOutcome, MatchOutcome> play_two(const std::string& left1, const std::string& right1,
+                                               std::uint64_t seed1, const std::string& left2,
+                                               const std::string& right2, std::uint64_t seed2) {
+  MatchOutcome second;
+  std::thread t([&] { second = play(left2, right2, seed2); });
+  MatchOutcome first = play(left1, right1, seed1);
+  t.join();
+  return {std::move(first), std::move(second)};
+}
+
+// A goal or none in 3000 cycles depends on the seed (base vs base: about half the games are
+// 0-0): two matches with different seeds per test, and goals in at least one of them.
+TEST(FullMatch, BaseVsBase) {
+  const auto [a, b] = play_two("base", "base", match_seed(kBaseSeed), "base", "base", match_seed(kBaseSeed) + 1);
+  for (const MatchOutcome* o : {&a, &b}) {
+    SCOPED_TRACE("seed " + std::to_string(o->seed));
+    expect_sound_match(*o);
+  }
+  ASSERT_TRUE(a.result && b.result);
   {
+    SCOPED_TRACE("goals are scored");
+    EXPECT_GE(a.result->score_l + a.result->score_r + b.result->score_l + b.result->score_r, 1);
+  }
+  for (const MatchOutcome* o : {&a, &b}) {
     // Generous bounds: a regression guard; the figures go to docs/benchmarks.md.
-    SCOPED_TRACE("world model against the simulator");
-    const auto& e = o.wm;
+    SCOPED_TRACE("world model against the simulator, seed " + std::to_string(o->seed));
+    const auto& e = o->wm;
     ASSERT_GT(e.self_pos.v.size(), 10000u);
     EXPECT_LT(e.self_pos.q(0.5), 0.5);
     EXPECT_LT(e.self_pos.q(0.95), 2.0);
@@ -323,23 +272,27 @@ TEST(FullMatch, BaseVsBase) {
     EXPECT_LT(e.opps.q(0.95), 5.0);
     EXPECT_GT(e.players_tracked, e.players_near / 2);
   }
-  {
+  for (const MatchOutcome* o : {&a, &b}) {
     // The coaches estimate the opponents' types from see_global and tell their players.
-    SCOPED_TRACE("opponent types estimated");
-    EXPECT_EQ(o.types_wrong, 0);
-    EXPECT_GE(o.types_right, 16);  // of 22 (a goalie may hardly move)
-    EXPECT_GE(o.players_told_types, 20);
+    SCOPED_TRACE("opponent types estimated, seed " + std::to_string(o->seed));
+    EXPECT_EQ(o->types_wrong, 0);
+    EXPECT_GE(o->types_right, 16);  // of 22 (a goalie may hardly move)
+    EXPECT_GE(o->players_told_types, 20);
   }
 }
 
+// gliders on either side (the right team's frame is the field frame turned round).
 TEST(FullMatch, GlidersVsBaseWhenRegistered) {
   server::TeamRegistry reg;
   register_teams(reg);
   if (!reg.find("gliders")) GTEST_SKIP() << "team gliders is not registered";
-  const MatchOutcome o = play("gliders", "base", kGlidersSeed);
-  expect_complete_and_legal(o);
-  expect_restarts_in_time(o);
-  EXPECT_GE(o.result->score_l + o.result->score_r, 1);
+  const auto [a, b] = play_two("gliders", "base", match_seed(kGlidersSeed), "base", "gliders", match_seed(kGlidersSeed) + 1);
+  for (const MatchOutcome* o : {&a, &b}) {
+    SCOPED_TRACE("seed " + std::to_string(o->seed));
+    expect_sound_match(*o);
+  }
+  ASSERT_TRUE(a.result && b.result);
+  EXPECT_GE(a.result->score_l + a.result->score_r + b.result->score_l + b.result->score_r, 1);
 }
 
 }  // namespace
