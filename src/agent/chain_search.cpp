@@ -51,6 +51,7 @@ ChainResult search_chain(const Scene& s, Evaluator& eval, const ChainSearchConfi
       if (res.nodes >= cfg.max_nodes) return;
       Node n;
       n.step.state = eval.state_for(a);
+      if (!eval.accepts(a, n.step.state)) continue;  // too risky for what it aims at
       n.step.rating = eval.rate(a, n.step.state, depth);
       n.step.action = std::move(a);
       n.parent = parent;

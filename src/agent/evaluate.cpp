@@ -58,6 +58,7 @@ void TacticsEvaluator::prepare(const Scene& root) {
   for (const auto& m : root.teammates)
     if (m.pos_count <= 30) mates.push_back(m.pos);
   offside_x_ = root.offside_line_x > 0.0 ? root.offside_line_x : kPitchHalfLength;
+  opponents_ = opp;
   // A state's value: its openness bonus minus its own distance to the goal, so that
   // D(result, state) - value reads as "the way to the goal through that state".
   const auto value_of = [&](Vec2 p, double open) {
@@ -104,8 +105,20 @@ DesirableState TacticsEvaluator::state_for(const ActionCandidate& last) const {
   return best ? *best : goal_state();
 }
 
+bool TacticsEvaluator::accepts(const ActionCandidate& a, const DesirableState& state) const {
+  if (a.margin >= cfg_.min_margin) return true;
+  const bool attacking = cfg_.attack_risk_x > 0.0 && state.tactic == Tactic::Goal && a.result.ball.x > cfg_.attack_risk_x;
+  return attacking && a.margin >= 0;
+}
+
 double TacticsEvaluator::rate(const ActionCandidate& last, const DesirableState& state, int depth) const {
-  return state_distance(last.result.ball, state) - state.value + shared_terms(last.result, depth, cfg_);
+  double free_receiver = 0.0;
+  if (!last.result.scored && cfg_.result_openness_weight > 0.0) {
+    double nearest = cfg_.result_openness_cap;
+    for (Vec2 o : opponents_) nearest = std::min(nearest, o.dist(last.result.ball));
+    free_receiver = cfg_.result_openness_weight * nearest;
+  }
+  return state_distance(last.result.ball, state) - state.value - free_receiver + shared_terms(last.result, depth, cfg_);
 }
 
 }  // namespace gliders::agent

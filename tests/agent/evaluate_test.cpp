@@ -2,6 +2,8 @@
 // desirable state (shot -> goal, wing action -> wing, midfield -> open space); the teams.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "gliders/agent/evaluate.h"
 #include "gliders/agent/teams.h"
 #include "skills_test_support.h"
@@ -94,10 +96,44 @@ TEST(Tactics, RatingIsTheMetricToItsOwnStateMinusTheStateValue) {
   const auto a = result_at({5, 4});
   const DesirableState st = e.state_for(a);
   EvalConfig cfg;
-  EXPECT_NEAR(e.rate(a, st, 1), state_distance(a.result.ball, st) - st.value + shared_terms(a.result, 1, cfg), 1e-9);
-  // and the goal state has value 0: D(result, goal) alone
+  // the nearest opponent of (5, 4) is (10, 0): the result's openness is sqrt(41) m
+  const double free_a = cfg.result_openness_weight * std::sqrt(41.0);
+  EXPECT_NEAR(e.rate(a, st, 1), state_distance(a.result.ball, st) - st.value - free_a + shared_terms(a.result, 1, cfg),
+              1e-9);
+  // and the goal state has value 0: D(result, goal) alone (and (40, 0) is 10 m from (50, 0): capped)
   const auto in_box = result_at({40, 0});
-  EXPECT_NEAR(e.rate(in_box, e.state_for(in_box), 1), 12.5 + shared_terms(in_box.result, 1, cfg), 1e-9);
+  EXPECT_NEAR(e.rate(in_box, e.state_for(in_box), 1),
+              12.5 - cfg.result_openness_weight * cfg.result_openness_cap + shared_terms(in_box.result, 1, cfg), 1e-9);
+}
+
+TEST(Tactics, AFreeReceiverRatesBetter) {
+  TacticsEvaluator e;
+  Scene s = midfield_scene();
+  s.opponents[1].pos = {10, 2.5};
+  e.prepare(s);
+  // the same distance to the same state, one result next to that opponent
+  const DesirableState st{Tactic::OpenSpace, {20, 0}, 0.0};
+  const auto crowded = result_at({10, 2}), free = result_at({10, -2});
+  EXPECT_NEAR(e.rate(crowded, st, 1) - e.rate(free, st, 1), EvalConfig{}.result_openness_weight * (4.5 - 0.5), 1e-9);
+}
+
+TEST(Tactics, AcceptsAContestedActionOnlyWhenItAimsAtTheGoalInTheirThird) {
+  TacticsEvaluator tactics;
+  TropismEvaluator tropism;
+  tactics.prepare(midfield_scene());
+  tropism.prepare(midfield_scene());
+  const EvalConfig cfg;
+  const auto contested_attack = result_at({cfg.attack_risk_x + 8.0, 0}, ActionKind::ThroughPass, 0);
+  const auto contested_midfield = result_at({5, 4}, ActionKind::Pass, 0);
+  const auto safe_midfield = result_at({5, 4}, ActionKind::Pass, cfg.min_margin);
+  const auto lost = result_at({cfg.attack_risk_x + 8.0, 0}, ActionKind::ThroughPass, -1);
+  EXPECT_EQ(tactics.state_for(contested_attack).tactic, Tactic::Goal);
+  EXPECT_TRUE(tactics.accepts(contested_attack, tactics.state_for(contested_attack)));
+  EXPECT_FALSE(tactics.accepts(contested_midfield, tactics.state_for(contested_midfield)));
+  EXPECT_TRUE(tactics.accepts(safe_midfield, tactics.state_for(safe_midfield)));
+  EXPECT_FALSE(tactics.accepts(lost, tactics.state_for(lost)));
+  // tropism takes what the generator offers (its min margins decide)
+  EXPECT_TRUE(tropism.accepts(contested_midfield, tropism.state_for(contested_midfield)));
 }
 
 TEST(Tactics, SharedTermsAreTheSameForBoth) {
@@ -121,6 +157,11 @@ TEST(Teams, ConfigurationsByName) {
   EXPECT_EQ(team_config("gliders_holder")->positioning, OffBallPositioning::Formation);
   EXPECT_EQ(team_config("gliders_position")->holder, HolderEvaluation::Tropism);
   EXPECT_FALSE(team_config("nope").has_value());
+  // the tactics holder lets the generator offer contested candidates (accepts() filters them)
+  EXPECT_EQ(team_config("gliders")->search.gen.min_pass_margin, 0);
+  EXPECT_EQ(team_config("gliders_holder")->search.gen.min_dribble_margin, 0);
+  EXPECT_EQ(team_config("base")->search.gen.min_pass_margin, 1);
+  EXPECT_EQ(team_config("gliders_position")->search.gen.min_pass_margin, 1);
 }
 
 }  // namespace

@@ -9,7 +9,10 @@
 //                     vertices and offside-line crossings) or a wing point -- and the rating is
 //                     the one metric D(result(a), tactics(a)) (state_distance) minus the
 //                     state's value (its openness bonus minus its own distance to the goal, so
-//                     that states of different tactics compare: the goal state has value 0).
+//                     that states of different tactics compare: the goal state has value 0),
+//                     minus the openness of the result itself (a free receiver). The risk it
+//                     accepts depends on the state too: an action aimed at the goal in their
+//                     third may be contested (margin 0), any other must be safe (accepts()).
 //
 // Both add the same shared terms (shared_terms()): a large bonus for a chain that ends in a
 // scoring shot, a bonus for safety (the chain's smallest opponent margin), a cost per action
@@ -35,6 +38,13 @@ struct EvalConfig {
   double wing_y = 17.0;          ///< |y| beyond which an attacking-half result is a wing action
   double goal_range = 22.0;      ///< results this close to the goal aim at the goal
   double open_space_behind = 2.0; ///< open-space states at most this far behind the result
+  double result_openness_weight = 0.6; ///< metres of rating per metre from the result to the
+  double result_openness_cap = 8.0;    ///< nearest opponent (a free receiver), up to the cap
+  /// A Goal-tactic result beyond this x may have margin 0 (the opponent arrives with the ball)
+  /// instead of the usual 1: the goal is worth that risk. 0 = never. The generator must offer
+  /// such candidates (ActionGenConfig min margins 0), see team.cpp.
+  double attack_risk_x = 30.0;
+  int min_margin = 1;                  ///< the margin every other accepted action keeps
 };
 
 /// The terms both evaluators share (lower = better).
@@ -52,6 +62,9 @@ class Evaluator {
   virtual double rate(const ActionCandidate& last, const DesirableState& state, int depth) const = 0;
   /// The states on offer this decision (for the trace).
   virtual std::span<const DesirableState> states() const = 0;
+  /// Whether the chain may contain `a`, aimed at `state` (its risk is acceptable). The default
+  /// takes whatever the generator offered (its min margins are the only limit).
+  virtual bool accepts(const ActionCandidate& /*a*/, const DesirableState& /*state*/) const { return true; }
 };
 
 /// agent2d's tropism: every action against the opponent goal.
@@ -82,10 +95,13 @@ class TacticsEvaluator final : public Evaluator {
   std::span<const DesirableState> states() const override { return states_; }
   /// The tactic a result belongs to (the partition of the actions).
   Tactic tactic_for(const ActionCandidate& last) const;
+  /// Margin >= min_margin, or >= 0 for a Goal-tactic result beyond attack_risk_x.
+  bool accepts(const ActionCandidate& a, const DesirableState& state) const override;
 
  private:
   EvalConfig cfg_;
   double offside_x_ = 0.0;
+  std::vector<Vec2> opponents_;         ///< seen recently, for the result's openness
   std::vector<DesirableState> states_;  ///< goal first, then wings, then open space
 };
 
