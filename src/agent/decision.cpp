@@ -119,8 +119,8 @@ bool other_player_at_ball(const Scene& s, double margin) {
   return false;
 }
 
-SetPlayState set_play_state(const BaseMemory& m) {
-  return {m.mode_cycles, m.setplay_kicked, m.setplay_kicked && m.dashed_since_kick};
+SetPlayState set_play_state(const BaseMemory& m, const FormationSet& f) {
+  return {m.mode_cycles, m.setplay_kicked, m.setplay_kicked && m.dashed_since_kick, &f};
 }
 
 }  // namespace
@@ -195,8 +195,8 @@ Act BaseBrain::decide(const Scene& s) {
   } else if (s.mode.is_play_on() || kicker == Team::Neutral) {
     a = play_on(s);
   } else if (kicker == Team::Ours) {
-    if (set_play_takes(s, set_play_state(mem_))) {
-      a = set_play_taker_action(s, set_play_state(mem_));
+    if (set_play_takes(s, set_play_state(mem_, cfg_.formations))) {
+      a = set_play_taker_action(s, set_play_state(mem_, cfg_.formations));
     } else if (s.mode.type == PlayModeType::KickOff) {
       if (auto t = turn_to_point(s, s.ball.pos, 10.0)) a = t->named("kick_off_wait");
     } else {
@@ -367,7 +367,8 @@ Act BaseBrain::goalie(const Scene& s) {
       GoalieFreeKickState st{mem_.mode_cycles, mem_.goalie_moves};
       return goalie_free_kick(s, st);
     }
-    if (set_play_takes(s, set_play_state(mem_))) return set_play_taker_action(s, set_play_state(mem_));
+    const SetPlayState st = set_play_state(mem_, cfg_.formations);
+    if (set_play_takes(s, st)) return set_play_taker_action(s, st);
   }
   if (s.mode.is_play_on() || kicker == Team::Neutral || is_penalty_mode(s.mode)) {
     if (auto c = goalie_catch(s, mem_.last_toucher == Team::Ours && !is_penalty_mode(s.mode))) return *c;

@@ -52,6 +52,18 @@ int set_play_taker(const Scene& s, const SetPlayState& st) {
       if (m.goalie) return m.unum;
     return 1;
   }
+  if (s.mode.type == PlayModeType::KickOff && set_play_kicker(s.mode) == Team::Ours && st.formations) {
+    int taker = 0;
+    double best_d = 1e9;
+    for (int u = 2; u <= 11; ++u) {
+      const double d = kick_off_position(s, *st.formations, u).dist(s.ball.pos);
+      if (d < best_d - 1e-6) {
+        taker = u;
+        best_d = d;
+      }
+    }
+    return taker;
+  }
   // The nearest teammate by our estimate (a tolerance that sends two takers was tried: the
   // second one hovering at the ball confused the set-play lock and caused free-kick faults).
   int best = 0;

@@ -203,6 +203,14 @@ void WorldModel::set_play_mode(std::string_view mode_name) {
     if (m.side == Team::Ours) our_score_ = n >= 0 ? n : our_score_ + 1;
     else their_score_ = n >= 0 ? n : their_score_ + 1;
   }
+  if (m.type == PlayModeType::KickOff || m.type == PlayModeType::BeforeKickOff) {
+    // the referee puts the ball on the centre spot; after a goal the estimate is still in the
+    // goal, behind the players, who would turn to it and not see the kick-off ball
+    ball_.pos = {};
+    ball_.vel = {};
+    ball_.pos_count = ball_.vel_count = 0;
+    ball_.pos_error = 0.0;
+  }
   mode_ = std::move(m);
 }
 void WorldModel::set_server_params(const ServerParams& sp) {

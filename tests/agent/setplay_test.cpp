@@ -214,6 +214,32 @@ TEST(SetPlay, LockedTakerKeepsClearOfTheBall) {
   }
 }
 
+TEST(SetPlay, KickOffTakerComesFromTheFormation) {
+  // after the kick-off moves every estimate of a teammate is stale: one of them still "stands
+  // at the ball"; all agree on the taker by the formation
+  const FormationSet f = FormationSet::builtin();
+  int expected = 0;
+  double best = 1e9;
+  for (int u = 2; u <= 11; ++u)
+    if (kick_off_position(Scene{}, f, u).dist({0.0, 0.0}) < best) {
+      best = kick_off_position(Scene{}, f, u).dist({0.0, 0.0});
+      expected = u;
+    }
+  for (int self = 2; self <= 11; ++self) {
+    Scene s = make_scene(kick_off_position(Scene{}, f, self), 0.0, {0.0, 0.0});
+    s.self.unum = self;
+    s.mode.type = PlayModeType::KickOff;
+    s.mode.side = Team::Ours;
+    s.mode.raw = "kick_off_l";
+    const int stale = self == 7 ? 8 : 7;
+    s.teammates.push_back(player(Team::Ours, stale, {0.5, 0.3}));
+    s.teammates.back().pos_count = 8;
+    SetPlayState st;
+    st.formations = &f;
+    EXPECT_EQ(set_play_taker(s, st), expected) << "self " << self;
+  }
+}
+
 TEST(SetPlay, WaitIsWellBelowDropBallTime) {
   for (auto t : {PlayModeType::KickOff, PlayModeType::KickIn, PlayModeType::CornerKick, PlayModeType::FreeKick,
                  PlayModeType::GoalKick, PlayModeType::IndirectFreeKick}) {

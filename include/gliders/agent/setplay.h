@@ -12,11 +12,16 @@ struct SetPlayState {
   int mode_cycles = 0;  ///< cycles since the play mode changed
   bool kicked = false;  ///< we kicked in this set play and nobody else touched the ball since
   bool locked = false;  ///< ... and we dashed after that kick: a second touch is a free-kick fault
+  /// The team's formations (not owned); with them our kick-off taker is the player whose
+  /// kick-off position is nearest the ball, which every teammate knows without seeing anybody.
+  const FormationSet* formations = nullptr;
 };
 
 /// Our player who takes the current restart: the goalie for goal kicks (and free kicks in our
 /// penalty area), otherwise the field player nearest to the ball (self included unless
 /// locked; ties to self). A goal kick that needs a finisher goes to the nearest field player.
+/// Our kick-off (with st.formations): the player placed nearest the ball by the kick-off
+/// formation (the teammates' estimates are stale after the kick-off moves).
 int set_play_taker(const Scene& s, const SetPlayState& st = {});
 
 /// Our goal kick was played but the ball will stop inside our penalty area (or the goalie has
