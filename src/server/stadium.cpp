@@ -6,6 +6,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <deque>
@@ -18,6 +19,7 @@
 #include "gliders/core/sexp.h"
 #include "gliders/log/rcg.h"
 #include "gliders/log/rcg_writer.h"
+#include "gliders/server/compression.h"
 #include "gliders/sim/referee.h"
 #include "gliders/sim/sensors.h"
 #include "gliders/sim/simulator.h"
@@ -34,6 +36,12 @@ std::string_view strip_nul(std::string_view t) {
 }
 
 bool starts_with(std::string_view s, std::string_view p) { return s.substr(0, p.size()) == p; }
+
+double normalize_deg(double a) {
+  while (a >= 180.0) a -= 360.0;
+  while (a < -180.0) a += 360.0;
+  return a;
+}
 
 /// A log file written as it goes: plain stdio or a zlib gz stream.
 class LogFile {
@@ -96,7 +104,8 @@ struct Conn {
   bool eye = false;      ///< trainer eye
   bool done = false;     ///< coach/trainer (done) since the last step
   bool gone = false;
-  std::deque<std::string> inbox;
+  int comp_level = -1;   ///< `(compression N)`: zlib level of both directions, -1 = plain
+  std::deque<std::string> inbox;  ///< raw datagrams (still compressed if comp_level >= 0)
 };
 
 struct Fresh {
@@ -145,7 +154,31 @@ struct Stadium::Impl {
   int slow() const { return std::max(1, sp().slow_down_factor); }
 
   // ---------------------------------------------------------------- sending
-  void send(Endpoint ep, std::string text) { s.outgoing_.push_back(Datagram{ep, std::move(text), false}); }
+  void send(Endpoint ep, std::string text, bool from_shared_port = false) {
+    auto it = conns.find(ep);
+    const int level = it == conns.end() ? -1 : it->second.comp_level;
+    s.outgoing_.push_back(Datagram{ep, std::move(text), from_shared_port, level});
+  }
+  /// The next command of `c`'s inbox as text: inflated when the client compresses (an
+  /// undecodable datagram is dropped, as rcssserver does), trailing NUL/newline removed.
+  bool next_command(Conn& c, std::string& text) {
+    while (!c.inbox.empty() && !c.gone) {
+      std::string raw = std::move(c.inbox.front());
+      c.inbox.pop_front();
+      if (c.comp_level >= 0) {
+        auto plain = decompress_datagram(raw);
+        if (!plain) continue;
+        raw = std::move(*plain);
+      }
+      text = std::string(strip_nul(raw));
+      return true;
+    }
+    return false;
+  }
+  /// Monitor::sendMsg: a board message to this monitor only.
+  void board_to(Endpoint m, const std::string& text) {
+    send(m, "(msg " + std::to_string(w().time) + " 1 \"" + text + "\")");
+  }
   void send_player(int index, std::string text) {
     if (index < 0 || index >= sim::kNumPlayers) return;
     if (const auto& ep = player_ep[static_cast<std::size_t>(index)]) send(*ep, std::move(text));
@@ -342,6 +375,11 @@ struct Stadium::Impl {
   void handle(sim::Outbox& out) {
     sim::World& W = w();
     for (auto& [i, t] : out.to_player) send_player(i, std::move(t));
+    // Player::compression: the (ok compression N) above goes out plain, everything after it
+    // at the new level (a negative level switches it off).
+    for (const auto& [i, level] : out.compression)
+      if (const auto& ep = player_ep[static_cast<std::size_t>(i)])
+        if (auto it = conns.find(*ep); it != conns.end()) it->second.comp_level = level < 0 ? -1 : level;
     for (auto& [side, t] : out.to_coach) send_coach(side, std::move(t));
     for (const auto& r : out.referee) {
       rcl_line(r.time, r.stoppage_time, "(referee " + r.text + ")");
@@ -383,13 +421,20 @@ struct Stadium::Impl {
   }
 
   void player_init(Endpoint ep, std::string_view text) {
-    auto doc = sexp::parse(text);
-    if (!doc || doc->size() != 1 || !(*doc)[0].is_list()) return send(ep, "(error illegal_command_form)");
-    const sexp::View v = (*doc)[0];
-    if (v.size() < 2 || !v[1].is_atom()) return send(ep, "(error illegal_teamname)");
-    const std::string team(v[1].text());
-    if (team.size() > 15 || !std::all_of(team.begin(), team.end(), valid_team_char))
+    // Team name as parsePlayerInit scans it: up to 15 characters of the set, then a space or
+    // a parenthesis (else too long / illegal character); none at all: illegal_teamname.
+    std::size_t at = text.find("(init") + 5;
+    while (at < text.size() && std::isspace(static_cast<unsigned char>(text[at]))) ++at;
+    std::size_t end = at;
+    while (end < text.size() && end - at < 15 && valid_team_char(text[end])) ++end;
+    if (end == at) return send(ep, "(error illegal_teamname)");
+    if (end < text.size() && text[end] != '(' && text[end] != ')' && !std::isspace(static_cast<unsigned char>(text[end])))
       return send(ep, "(error illegal_teamname_or_too_long_teamname)");
+    const std::string team(text.substr(at, end - at));
+    auto doc = sexp::parse(text);
+    if (!doc || doc->size() != 1 || !(*doc)[0].is_list() || (*doc)[0].size() < 2)
+      return send(ep, "(error illegal_command_form)");
+    const sexp::View v = (*doc)[0];
     double version = 3.0;
     bool goalie = false;
     for (std::size_t i = 2; i < v.size(); ++i) {
@@ -403,22 +448,17 @@ struct Stadium::Impl {
       }
     }
     sim::World& W = w();
-    // Team side (§8.7): existing name, else the first free side (fixed names respected).
+    // Stadium::initPlayer: a fixed team name is the name shown to the opponents, so a client
+    // may not use it; sides go by arrival (left first), a third name is refused.
+    if ((!sp().fixed_teamname_l.empty() && team == sp().fixed_teamname_l) ||
+        (!sp().fixed_teamname_r.empty() && team == sp().fixed_teamname_r))
+      return send(ep, "(error conflict_with_fixed_teamname)");
     int side = -1;
-    for (int t = 0; t < 2; ++t)
-      if (W.teams[static_cast<std::size_t>(t)].name == team) side = t;
-    if (side < 0) {
-      const std::string& fl = sp().fixed_teamname_l;
-      const std::string& fr = sp().fixed_teamname_r;
-      if (!fl.empty() && team == fl && W.teams[0].name.empty()) side = 0;
-      else if (!fr.empty() && team == fr && W.teams[1].name.empty()) side = 1;
-      else if ((!fl.empty() && team == fl) || (!fr.empty() && team == fr))
-        return send(ep, "(error conflict_with_fixed_teamname)");
-      else if (W.teams[0].name.empty() && fl.empty()) side = 0;
-      else if (W.teams[1].name.empty() && fr.empty()) side = 1;
-      else
-        return send(ep, "(error no_more_team_or_player_or_goalie)");
-    }
+    if (W.teams[0].name.empty() || W.teams[0].name == team) side = 0;
+    else if (W.teams[1].name.empty() || W.teams[1].name == team) side = 1;
+    else return send(ep, "(error no_more_team)");
+    // The side keeps the name even if this player is refused below (setName comes first).
+    W.teams[static_cast<std::size_t>(side)].name = team;
     const int protocol = sim::protocol_of(version);
     if (!sim::sensors_support_player_protocol(protocol))
       return send(ep, "(error no_more_player_or_goalie_or_illegal_client_version)");
@@ -436,7 +476,6 @@ struct Stadium::Impl {
     if (unum == 0 || (goalie && have_goalie))
       return send(ep, "(error no_more_player_or_goalie_or_illegal_client_version)");
     const int idx = sim::player_index(sd, unum);
-    W.teams[static_cast<std::size_t>(side)].name = team;
     sim::connect_player(W, idx, goalie, version);
     sim::reset_player_sensors(W, idx);
     ever_connected[static_cast<std::size_t>(idx)] = true;
@@ -474,22 +513,30 @@ struct Stadium::Impl {
     log_recv(conns.at(ep), text);
   }
 
-  void monitor_init(Endpoint ep, std::string_view text) {
-    auto doc = sexp::parse(text);
-    double version = 1;
-    if (doc && doc->size() == 1) {
-      const sexp::View v = (*doc)[0];
-      if (v.size() == 3 && v[1].text() == "version" && v[2].as_double()) version = *v[2].as_double();
+  /// Stadium::parseMonitorInit: `(dispinit)` (protocol 1) or `(dispinit version V)`; false if
+  /// the text is neither (it then goes on as a player init). rcssserver serves protocols 1, 2
+  /// (binary), 3-5 (text) and -1 (JSON); we serve the text ones and answer the others as it
+  /// answers an unknown version.
+  bool monitor_init(Endpoint ep, std::string_view text) {
+    const std::string msg(text);
+    double version = 1.0;
+    if (msg.compare(0, 10, "(dispinit)") != 0 && std::sscanf(msg.c_str(), " ( dispinit version %lf ) ", &version) != 1)
+      return false;
+    if (sp().max_monitors > 0 && static_cast<int>(monitors.size()) >= sp().max_monitors) {
+      send(ep, "(error no_more_monitor)");
+      return true;
     }
-    if (sp().max_monitors > 0 && static_cast<int>(monitors.size()) >= sp().max_monitors)
-      return send(ep, "(error no_more_monitor)");
-    if (version < 3) return send(ep, "(error illegal_client_version)");  // binary monitors: not served
+    if (!(version >= 3.0 && version < 6.0)) {  // (int)version in 3..5 (NaN fails too)
+      send(ep, "(error illegal_client_version)");
+      return true;
+    }
     accept(ep, ClientKind::Monitor, static_cast<int>(monitors.size()), version);
     monitors.push_back(ep);
     send(ep, server_param_message(w().sp, kLogParamVersion));
     send(ep, player_param_message(w().pp, kLogParamVersion));
     for (int i = 0; i < w().num_types; ++i)
       send(ep, player_type_message(w().types[static_cast<std::size_t>(i)], kLogParamVersion));
+    return true;
   }
 
   void coach_init(Endpoint ep, std::string_view text) {
@@ -575,55 +622,141 @@ struct Stadium::Impl {
     return "(ok check_ball " + std::to_string(W.time) + " " + where + ")";
   }
 
+  /// Coach::compression (trainer and online coach): the reply goes out plain, later
+  /// datagrams at that level; a level above 9 is an error (players ignore it silently).
+  void client_compression(Conn& c, const sexp::View& v) {
+    if (v.size() != 2 || !v[1].as_int()) return send(c.ep, "(error illegal_command_form)");
+    const long long level = *v[1].as_int();
+    if (level > 9) return send(c.ep, "(error illegal_command_form)");
+    send(c.ep, "(ok compression " + std::to_string(level) + ")");
+    c.comp_level = level < 0 ? -1 : static_cast<int>(level);
+  }
+
+  // ---------------------------------------------------------------- substitutions
+  // rcssserver's Team keeps two counters per type that the World does not: ptypeCount (players
+  // counted under that type: substituted ones, and everybody after the first kick-off's type
+  // assignment) and ptypeUsedCount (recounted at that assignment, +1 per substitution made at
+  // time > 0, never decremented). Kept here, with Player::substituted() (`sub_flag`), which the
+  // assignment also sets for every player whose type it changed.
+  std::array<std::array<int, sim::kMaxPlayerTypes>, 2> ptype_used{};
+  std::array<bool, sim::kNumPlayers> type_counted{};
+  std::array<bool, sim::kNumPlayers> sub_flag{};
+
+  static int team_base(int side) { return side == 0 ? 0 : sim::kTeamSize; }
+
+  int ptype_count(int side, int type) const {
+    int n = 0;
+    for (int u = 0; u < sim::kTeamSize; ++u) {
+      const int i = team_base(side) + u;
+      if (ever_connected[static_cast<std::size_t>(i)] && type_counted[static_cast<std::size_t>(i)] && s.w_.player(i).type == type) ++n;
+    }
+    return n;
+  }
+
+  /// Team::assignPlayerTypes' recount, after a kick-off at time 0 (`before` = the types just
+  /// before it).
+  void recount_after_assignment(const std::array<int, sim::kNumPlayers>& before) {
+    const sim::World& W = w();
+    const bool skipped = W.pp.allow_mult_default_type || W.sp.nr_normal_halfs + W.sp.nr_extra_halfs == 0;
+    for (int side = 0; side < 2; ++side) {
+      if (W.teams[static_cast<std::size_t>(side)].name.empty()) continue;
+      auto& used = ptype_used[static_cast<std::size_t>(side)];
+      used.fill(0);
+      for (int u = 0; u < sim::kTeamSize; ++u) {
+        const auto i = static_cast<std::size_t>(team_base(side) + u);
+        if (!ever_connected[i]) continue;
+        if (!skipped) {
+          type_counted[i] = true;
+          if (W.player(static_cast<int>(i)).type != before[i]) sub_flag[i] = true;
+        }
+        if (type_counted[i]) ++used[static_cast<std::size_t>(W.player(static_cast<int>(i)).type)];
+      }
+    }
+  }
+
+  std::array<int, sim::kNumPlayers> current_types() const {
+    std::array<int, sim::kNumPlayers> t{};
+    for (int i = 0; i < sim::kNumPlayers; ++i) t[static_cast<std::size_t>(i)] = s.w_.player(i).type;
+    return t;
+  }
+
+  /// Stadium::substitute: Team::substitute (counters; a substitution at time > 0 counts
+  /// towards subs_max) then broadcastSubstitution (players, coaches, monitors).
+  void substitute(int idx, int type) {
+    sim::World& W = w();
+    const int side = sim::team_of_side(W.player(idx).side);
+    sim::substitute_player(W, idx, type);
+    W.player(idx).substituted = true;
+    sub_flag[static_cast<std::size_t>(idx)] = true;
+    type_counted[static_cast<std::size_t>(idx)] = true;
+    if (W.time > 0) {
+      ++W.teams[static_cast<std::size_t>(side)].subs_used;
+      ++ptype_used[static_cast<std::size_t>(side)][static_cast<std::size_t>(type)];
+    }
+    send_all(sim::change_player_type_notifications(W, idx));
+    board("(change_player_type " + std::string(side == 0 ? "l" : "r") + " " + std::to_string(W.player(idx).unum) + " " +
+          std::to_string(type) + ")");
+  }
+
+  /// OnlineCoach::change_player_type, checks in the server's order.
   void coach_change_type(Conn& c, const sexp::View& v) {
     sim::World& W = w();
     const int side = c.slot;
     const sim::Side sd = side == 0 ? sim::kLeft : sim::kRight;
-    sim::Team& team = W.teams[static_cast<std::size_t>(side)];
     if (v.size() != 3 || !v[1].as_int()) return send(c.ep, "(error illegal_command_form)");
-    const int unum = static_cast<int>(*v[1].as_int());
-    if (W.mode == PlayMode::PlayOn) return send(c.ep, "(warning cannot_sub_while_playon)");
-    if (v[2].text() == "goalie") {
-      if (unum < 1 || unum > 11 || !W.player(sim::player_index(sd, unum)).enabled)
-        return send(c.ep, "(warning no_such_player)");
-      for (int u = 1; u <= 11; ++u) {
-        const sim::Player& p = W.player(sim::player_index(sd, u));
-        if (p.enabled && p.goalie) return send(c.ep, "(error goalie_already_exists)");
-      }
-      sim::Player& p = W.player(sim::player_index(sd, unum));
-      p.goalie = true;
-      p.state |= sim::state::kGoalie;
-      send(c.ep, "(ok change_player_type " + std::to_string(unum) + " goalie)");
-      return;
-    }
+    const long long unum = *v[1].as_int();
+    if (v[2].is_atom() && starts_with(v[2].text(), "goalie")) return coach_change_to_goalie(c, unum);
     if (!v[2].as_int()) return send(c.ep, "(error illegal_command_form)");
-    const int type = static_cast<int>(*v[2].as_int());
-    const int total = W.sp.nr_normal_halfs * W.sp.half_time_cycles() + W.sp.nr_extra_halfs * W.sp.extra_half_time_cycles();
-    if (W.time > 0 && W.time >= total) return send(c.ep, "(warning cannot_sub_while_penalty_shootouts)");
-    if (team.subs_used >= W.pp.subs_max && W.time > 0) return send(c.ep, "(warning no_subs_left)");
+    const long long type = *v[2].as_int();
+    if (W.mode == PlayMode::PlayOn) return send(c.ep, "(warning cannot_sub_while_playon)");
+    const int total = W.sp.nr_normal_halfs * sim::referee::half_time_cycles(W.sp) +
+                      W.sp.nr_extra_halfs * sim::referee::extra_half_time_cycles(W.sp);
+    if (W.sp.half_time >= 0 && W.time >= total) return send(c.ep, "(warning cannot_sub_while_penalty_shootouts)");
+    if (W.teams[static_cast<std::size_t>(side)].subs_used >= W.pp.subs_max) return send(c.ep, "(warning no_subs_left)");
     if (type < 0 || type >= W.num_types) return send(c.ep, "(error out_of_range_player_type)");
-    if (!(type == 0 && W.pp.allow_mult_default_type) && team.type_used[static_cast<std::size_t>(type)] >= W.pp.pt_max) {
-      // counted below by players currently of that type
-    }
-    if (unum < 1 || unum > 11 || !ever_connected[static_cast<std::size_t>(sim::player_index(sd, unum))])
+    const int t = static_cast<int>(type);
+    const bool unlimited = t == 0 && W.pp.allow_mult_default_type;
+    const int used = ptype_used[static_cast<std::size_t>(side)][static_cast<std::size_t>(t)];
+    if (used > 0 && !unlimited && used >= W.pp.pt_max) return send(c.ep, "(warning no_left_of_that_type)");
+    if (unum < 1 || unum > sim::kTeamSize ||
+        !ever_connected[static_cast<std::size_t>(sim::player_index(sd, static_cast<int>(unum)))])
       return send(c.ep, "(warning no_such_player)");
-    const int idx = sim::player_index(sd, unum);
-    if (!(type == 0 && W.pp.allow_mult_default_type)) {
-      int count = 0;
-      for (int u = 1; u <= 11; ++u) {
-        const int j = sim::player_index(sd, u);
-        if (j != idx && ever_connected[static_cast<std::size_t>(j)] && W.player(j).type == type) ++count;
-      }
-      if (count >= W.pp.pt_max) return send(c.ep, "(warning max_of_that_type_on_field)");
+    const int idx = sim::player_index(sd, static_cast<int>(unum));
+    // A heterogeneous goalie is allowed (the old cannot_change_goalie check is gone since 2009).
+    const bool keeps_own_type = sub_flag[static_cast<std::size_t>(idx)] && W.player(idx).type == t;
+    if (!unlimited && ptype_count(side, t) >= W.pp.pt_max && !keeps_own_type)
+      return send(c.ep, "(warning max_of_that_type_on_field)");
+    substitute(idx, t);
+    send(c.ep, "(ok change_player_type " + std::to_string(unum) + " " + std::to_string(t) + ")");
+  }
+
+  /// OnlineCoach::change_player_type_goalie + Coach::change_player_type_goalie_impl.
+  void coach_change_to_goalie(Conn& c, long long unum) {
+    sim::World& W = w();
+    const int side = c.slot;
+    if (W.mode == PlayMode::PlayOn) return send(c.ep, "(warning cannot_change_goalie_while_playon)");
+    if (W.mode == PlayMode::PenaltyReady_l || W.mode == PlayMode::PenaltyReady_r ||
+        W.mode == PlayMode::PenaltyTaken_l || W.mode == PlayMode::PenaltyTaken_r)
+      return send(c.ep, "(warning cannot_change_goalie_while_penalty_taken)");
+    int found = -1;
+    for (int u = 1; u <= sim::kTeamSize; ++u) {
+      const int i = team_base(side) + u - 1;
+      if (!ever_connected[static_cast<std::size_t>(i)] || !W.player(i).enabled) continue;
+      if (W.player(i).goalie) return send(c.ep, "(error goalie_already_exists)");
+      if (u == unum) found = i;
     }
-    sim::substitute_player(W, idx, type);
-    W.player(idx).substituted = true;
-    ++team.type_used[static_cast<std::size_t>(type)];
-    if (W.time > 0) ++team.subs_used;
-    send(c.ep, "(ok change_player_type " + std::to_string(unum) + " " + std::to_string(type) + ")");
-    send_all(sim::change_player_type_notifications(W, idx));
-    board("(change_player_type " + std::string(side == 0 ? "l" : "r") + " " + std::to_string(unum) + " " +
-          std::to_string(type) + ")");
+    if (found < 0) return send(c.ep, "(warning no_such_player)");
+    sim::change_to_goalie(W, found);
+    // Stadium::broadcastChangePlayerToGoalie: v16+ players and coaches, and the monitors.
+    const std::string note = "(change_player_type " + std::string(side == 0 ? "l" : "r") + " " + std::to_string(unum) + " goalie)";
+    for (int i = 0; i < sim::kNumPlayers; ++i)
+      if (W.player(i).enabled && W.player(i).version >= 16.0) send_player(i, note);
+    for (int t = 0; t < 2; ++t) {
+      const auto& cs = W.coach_sensors[static_cast<std::size_t>(t)];
+      if (cs.connected && cs.version >= 16.0) send_coach(t, note);
+    }
+    board(note);
+    send(c.ep, "(ok change_player_type " + std::to_string(unum) + " goalie)");
   }
 
   bool freeform_allowed() const {
@@ -685,7 +818,7 @@ struct Stadium::Impl {
         c.gone = true;
         return;
       } else if (h == "compression") {
-        send(c.ep, "(warning compression_unsupported)");
+        client_compression(c, v);
       } else {
         send(c.ep, "(error unknown_command)");
       }
@@ -767,27 +900,31 @@ struct Stadium::Impl {
       } else if (h == "eye" && v.size() == 2) {
         c.eye = v[1].text() == "on";
         send(c.ep, std::string("(ok eye ") + (c.eye ? "on" : "off") + ")");
-      } else if (h == "change_player_type" && v.size() == 4 && v[2].as_int() && v[3].as_int()) {
+      } else if (h == "change_player_type") {
+        // Coach::change_player_type: no count limits; " ( change_player_type %127s %d %d ) "
+        // (the goalie form is compiled out in rcssserver: illegal_command_form).
+        if (v.size() != 4 || !v[2].as_int() || !v[3].as_int()) {
+          send(c.ep, "(error illegal_command_form)");
+          continue;
+        }
         int side = -1;
         for (int t = 0; t < 2; ++t)
           if (!W.teams[static_cast<std::size_t>(t)].name.empty() && W.teams[static_cast<std::size_t>(t)].name == v[1].text()) side = t;
-        const int unum = static_cast<int>(*v[2].as_int());
-        const int type = static_cast<int>(*v[3].as_int());
+        const long long unum = *v[2].as_int();
+        const long long type = *v[3].as_int();
         if (side < 0) {
           send(c.ep, "(warning no_team_found)");
         } else if (type < 0 || type >= W.num_types) {
           send(c.ep, "(error out_of_range_player_type)");
-        } else if (unum < 1 || unum > 11 || !ever_connected[static_cast<std::size_t>(sim::player_index(side == 0 ? sim::kLeft : sim::kRight, unum))]) {
+        } else if (unum < 1 || unum > 11 || !ever_connected[static_cast<std::size_t>(sim::player_index(side == 0 ? sim::kLeft : sim::kRight, static_cast<int>(unum)))]) {
           send(c.ep, "(warning no_such_player)");
         } else {
-          const int idx = sim::player_index(side == 0 ? sim::kLeft : sim::kRight, unum);
-          sim::substitute_player(W, idx, type);
+          substitute(sim::player_index(side == 0 ? sim::kLeft : sim::kRight, static_cast<int>(unum)), static_cast<int>(type));
           send(c.ep, "(ok change_player_type " + std::string(v[1].text()) + " " + std::to_string(unum) + " " +
                          std::to_string(type) + ")");
-          send_all(sim::change_player_type_notifications(W, idx));
         }
       } else if (h == "compression") {
-        send(c.ep, "(warning compression_unsupported)");
+        client_compression(c, v);
       } else if (h == "bye") {
         trainer_ep.reset();
         c.gone = true;
@@ -799,36 +936,95 @@ struct Stadium::Impl {
     }
   }
 
-  void monitor_command(Conn& c, std::string_view text) {
-    auto doc = sexp::parse(text);
-    if (!doc || doc->size() == 0) return board("(error illegal_command_form)");
-    const sexp::View v = (*doc)[0];
-    const std::string_view h = v.head();
+  /// Monitor side (1 left, -1 right) and unum to a player slot; nullopt otherwise.
+  static std::optional<int> monitor_slot(long long side, long long unum) {
+    if ((side != 1 && side != -1) || unum < 1 || unum > sim::kTeamSize) return std::nullopt;
+    return sim::player_index(side == 1 ? sim::kLeft : sim::kRight, static_cast<int>(unum));
+  }
+
+  /// Monitor::parseCommand (rcssserver monitor.cpp): replies are board messages to this
+  /// monitor; dispbye/dispstart must be the whole datagram, the others are matched by prefix
+  /// and scanned as the server scans them (integers, X Y in 1/16 m).
+  void monitor_command(Conn& c, const std::string& msg) {
     sim::World& W = w();
     sim::Outbox out;
-    if (h == "dispstart") {
-      s.kick_off();
-    } else if (h == "dispbye") {
+    const char* m = msg.c_str();
+    long long a = 0, b = 0, x = 0, y = 0, ang = 0;
+    char card[8] = {};
+    auto bad = [&] { board_to(c.ep, "(error illegal_command_form)"); };
+    if (msg == "(dispbye)") {
       monitors.erase(std::remove(monitors.begin(), monitors.end(), c.ep), monitors.end());
       c.gone = true;
-    } else if (h == "dispfoul" && v.size() == 4 && v[1].as_double() && v[2].as_double() && v[3].as_int()) {
-      const Vec2 pos = sim::referee::truncate_to_pitch(Vec2{*v[1].as_double() / 16.0, *v[2].as_double() / 16.0});
-      const long long sd = *v[3].as_int();
-      if (sd == 0) {
-        sim::referee::drop_ball(W, out, pos);
-      } else {
-        sim::referee::place_ball(W, out, sd == 1 ? PlayMode::FreeKick_l : PlayMode::FreeKick_r, sd == 1 ? 1 : -1, pos);
-        sim::referee::place_players_in_field(W);
+    } else if (msg == "(dispstart)") {
+      s.kick_off();
+    } else if (starts_with(msg, "(dispplayer")) {
+      if (std::sscanf(m, " ( dispplayer %lld %lld %lld %lld %lld ) ", &a, &b, &x, &y, &ang) != 5) return bad();
+      // Stadium::movePlayer: placed with zero velocity, collisions resolved; no reply.
+      if (const auto idx = monitor_slot(a, b)) {
+        sim::Player& p = W.player(*idx);
+        p.pos = {static_cast<double>(x) / 16.0, static_cast<double>(y) / 16.0};
+        p.body = p.pending_body = normalize_deg(static_cast<double>(ang % 360));
+        p.vel = {0.0, 0.0};
+        sim::resolve_collisions(W, out);
       }
-    } else if (h == "dispdiscard" && v.size() == 3 && v[1].as_int() && v[2].as_int()) {
-      const int idx = sim::player_index(*v[1].as_int() == 1 ? sim::kLeft : sim::kRight, static_cast<int>(std::clamp<long long>(*v[2].as_int(), 1, 11)));
-      sim::disable_player(W, idx);
-      W.player(idx).state |= sim::state::kDiscard;
-      drop_player(idx);
+    } else if (starts_with(msg, "(dispdiscard")) {
+      if (std::sscanf(m, " ( dispdiscard %lld %lld ) ", &a, &b) != 2) return bad();
+      if (const auto idx = monitor_slot(a, b); idx && W.player(*idx).enabled) {
+        sim::disable_player(W, *idx);
+        W.player(*idx).state |= sim::state::kDiscard;
+        drop_player(*idx);
+      }
+    } else if (starts_with(msg, "(compression")) {
+      if (std::sscanf(m, " ( compression %lld ) ", &a) != 1 || a > 9) return bad();
+      board_to(c.ep, "(ok compression " + std::to_string(a) + ")");
+      c.comp_level = a < 0 ? -1 : static_cast<int>(a);
+    } else if (starts_with(msg, "(dispfoul")) {
+      if (std::sscanf(m, " ( dispfoul %lld %lld %lld ) ", &x, &y, &a) != 3) return bad();
+      const Vec2 pos{static_cast<double>(x) / 16.0, static_cast<double>(y) / 16.0};
+      if (a == 0) sim::referee::drop_ball(W, out, pos);
+      else sim::referee::call_foul_at(W, out, a == 1 ? 1 : -1, pos);
+    } else if (starts_with(msg, "(dispcard")) {
+      if (std::sscanf(m, " ( dispcard %lld %lld %7[^)] ) ", &a, &b, card) != 3) return bad();
+      const std::string_view kind(card);
+      if (kind != "yellow" && kind != "red") return bad();
+      if (const auto idx = monitor_slot(a, b)) {
+        if (kind == "yellow") sim::referee::give_yellow_card(W, out, *idx);
+        else sim::referee::give_red_card(W, out, *idx);
+      }
+    } else if (sp().coach || sp().coach_w_referee) {
+      monitor_coach_command(c, msg, out);
     } else {
-      board("(error illegal_command_form)");
+      bad();
     }
     handle(out);
+  }
+
+  /// The offline-coach commands a monitor may give in coach mode (Monitor::parseCommand).
+  void monitor_coach_command(Conn& c, const std::string& msg, sim::Outbox& out) {
+    sim::World& W = w();
+    const char* m = msg.c_str();
+    if (starts_with(msg, "(start)")) {
+      s.kick_off();
+      board_to(c.ep, "(ok start)");
+    } else if (starts_with(msg, "(change_mode")) {
+      char mode[128] = {};
+      if (std::sscanf(m, " ( change_mode %127[-0-9a-zA-Z.+*/?<>_] ) ", mode) != 1)
+        return board_to(c.ep, "(error illegal_command_form)");
+      const auto pm = sim::play_mode_from_name(mode);
+      if (!pm) return board_to(c.ep, "(error illegal_mode)");
+      sim::referee::change_play_mode(W, out, *pm);
+      board_to(c.ep, "(ok change_mode)");
+    } else if (starts_with(msg, "(recover")) {
+      for (int i = 0; i < sim::kNumPlayers; ++i)
+        if (W.player(i).enabled) sim::recover_all(W, i);
+      board_to(c.ep, "(ok recover)");
+    } else if (starts_with(msg, "(check_ball")) {
+      board_to(c.ep, check_ball_text());
+    } else {
+      // (move ...) is the trainer's command, not repeated here; monitor.cpp's
+      // change_player_type test compares the whole text with a bare name and never matches.
+      board_to(c.ep, "(error illegal_command_form)");
+    }
   }
 
   // ---------------------------------------------------------------- receive phase
@@ -842,9 +1038,8 @@ struct Stadium::Impl {
     sim::Outbox out;
     for (Endpoint ep : players) {
       Conn& c = conns.at(ep);
-      while (!c.inbox.empty() && !c.gone) {
-        const std::string text = std::move(c.inbox.front());
-        c.inbox.pop_front();
+      std::string text;
+      while (next_command(c, text)) {
         log_recv(c, text);
         sim::apply_player_datagram(W, c.slot, text, out);
         handle(out);
@@ -852,9 +1047,8 @@ struct Stadium::Impl {
     }
     for (Endpoint m : std::vector<Endpoint>(monitors)) {
       Conn& c = conns.at(m);
-      while (!c.inbox.empty() && !c.gone) {
-        const std::string text = std::move(c.inbox.front());
-        c.inbox.pop_front();
+      std::string text;
+      while (next_command(c, text)) {
         monitor_command(c, text);
       }
     }
@@ -862,18 +1056,16 @@ struct Stadium::Impl {
     for (int side = 0; side < 2; ++side)
       if (const auto ep = coach_ep[static_cast<std::size_t>(side)]) {
         Conn& c = conns.at(*ep);
-        while (!c.inbox.empty() && !c.gone) {
-          const std::string text = std::move(c.inbox.front());
-          c.inbox.pop_front();
+        std::string text;
+        while (next_command(c, text)) {
           online_coach_command(c, text);
         }
       }
     process_fresh(ServerPort::OnlineCoach);
     if (trainer_ep) {
       Conn& c = conns.at(*trainer_ep);
-      while (!c.inbox.empty() && !c.gone) {
-        const std::string text = std::move(c.inbox.front());
-        c.inbox.pop_front();
+      std::string text;
+      while (next_command(c, text)) {
         trainer_command(c, text);
       }
     }
@@ -894,18 +1086,21 @@ struct Stadium::Impl {
       const std::string_view t = strip_nul(f.text);
       auto it = conns.find(f.ep);
       if (it != conns.end() && !it->second.gone) {
-        // A known client on the shared port (§1.1).
-        if (it->second.version >= 8 || it->second.kind == ClientKind::Monitor) {
-          s.outgoing_.push_back(Datagram{f.ep, "(error only_init_allowed_on_init_port)", true});
+        // A known client on the shared port (§1.1): monitors >= 2 and clients >= 8 only on
+        // their own port.
+        const bool dedicated = it->second.kind == ClientKind::Monitor ? it->second.version >= 2 : it->second.version >= 8;
+        if (dedicated) {
+          send(f.ep, "(error only_init_allowed_on_init_port)", true);
         } else {
-          it->second.inbox.emplace_back(t);
+          it->second.inbox.emplace_back(f.text);
         }
         continue;
       }
       if (port == ServerPort::Player) {
-        if (starts_with(t, "(dispinit")) monitor_init(f.ep, t);
-        else if (starts_with(t, "(init")) player_init(f.ep, t);
-        else if (starts_with(t, "(reconnect")) player_reconnect(f.ep, t);
+        // Stadium::udp_recv_message: a monitor init, else parsePlayerInit.
+        if (monitor_init(f.ep, t)) continue;
+        if (starts_with(t, "(init ")) player_init(f.ep, t);
+        else if (starts_with(t, "(reconnect ")) player_reconnect(f.ep, t);
         else send(f.ep, "(error unknown_command)");
       } else if (port == ServerPort::OnlineCoach) {
         coach_init(f.ep, t);
@@ -944,7 +1139,11 @@ struct Stadium::Impl {
     write_step_records();
     for (auto& p : W.players) p.done = false;
     if (W.sp.auto_mode) {
+      const auto types = current_types();
+      const bool at_start = W.time == 0;
       const auto act = sim::referee::auto_mode_after_step(W, out, s.connected_players());
+      if (act == sim::referee::AutoAction::KickOff && at_start && W.mode == PlayMode::KickOff_l)
+        recount_after_assignment(types);
       handle(out);
       if (act == sim::referee::AutoAction::GameOver) s.finished_ = true;
     } else if (s.opts_.stop_at_time_over && W.mode == PlayMode::TimeOver) {
@@ -1033,15 +1232,16 @@ Stadium::Stadium(StadiumOptions opts) : opts_(std::move(opts)) {
 Stadium::~Stadium() { close(); }
 
 void Stadium::receive(Endpoint from, ServerPort port, bool own_socket, std::string_view text) {
-  const std::string_view t = strip_nul(text);
+  // Kept raw: a client that asked for compression is inflated when its datagram is executed
+  // (the level may change in between, as in rcssserver where each datagram is parsed at once).
   if (own_socket) {
     auto it = impl_->conns.find(from);
     if (it != impl_->conns.end() && !it->second.gone) {
-      it->second.inbox.emplace_back(t);
+      it->second.inbox.emplace_back(text);
       return;
     }
   }
-  impl_->fresh.push_back(Fresh{from, port, std::string(t)});
+  impl_->fresh.push_back(Fresh{from, port, std::string(text)});
 }
 
 void Stadium::receive_phase() { impl_->receive_phase(); }
@@ -1108,7 +1308,11 @@ void Stadium::end_think(bool timed_out) {
 
 void Stadium::kick_off() {
   sim::Outbox out;
+  const auto types = impl_->current_types();
+  const bool at_start = w_.time == 0;
   sim::referee::kick_off(w_, out);
+  // The type assignment of the first kick-off (Stadium::kickOff at time 0).
+  if (at_start && w_.mode == sim::PlayMode::KickOff_l) impl_->recount_after_assignment(types);
   impl_->handle(out);
 }
 

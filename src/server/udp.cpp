@@ -1,6 +1,8 @@
 // UDP runner: sockets, per-client reply sockets, real-time and synch timers around the Stadium.
 #include "gliders/server/udp.h"
 
+#include "gliders/server/compression.h"
+
 #include <poll.h>
 
 #include <asio.hpp>
@@ -101,6 +103,8 @@ struct UdpServer::Impl {
         s = sh == shared_of.end() ? &player : sh->second;
       }
       d.text.push_back('\0');
+      // The NUL is part of what rcssserver compresses (RemoteClient::send writes len + 1).
+      if (d.compression >= 0) d.text = compress_datagram(d.text, d.compression);
       asio::error_code ec;
       s->send_to(asio::buffer(d.text), a->second, 0, ec);
     }

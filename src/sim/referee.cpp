@@ -1749,6 +1749,19 @@ void award_drop_ball(World& w, Outbox& out, Vec2 pos) {
   if (!penalty_shoot_out(w.mode)) change_play_mode(w, out, PM::PlayOn);
 }
 
+void call_foul_at(World& w, Outbox& out, int side, Vec2 pos) {
+  if (penalty_shoot_out(w.mode)) return;
+  say(w, out, side == L ? "foul_r" : side == R ? "foul_l" : "foul_n");
+  clear_ball_catcher(w);
+  pos = truncate_to_pitch(pos);
+  if (side == L) place_ball(w, out, PM::FreeKick_l, L, pos);
+  else place_ball(w, out, PM::FreeKick_r, R, pos);
+  place_players_in_field(w);
+}
+
+void give_yellow_card(World& w, Outbox& out, int index) { yellow_card(w, out, index); }
+void give_red_card(World& w, Outbox& out, int index) { red_card(w, out, index); }
+
 void drop_ball(World& w, Outbox& out, Vec2 pos) {
   clear_ball_catcher(w);
   pos = truncate_to_pitch(pos);

@@ -82,7 +82,8 @@ TEST(StadiumInit, Errors) {
   EXPECT_EQ(connect(st, 3, "(init B (version 2))"),
             std::vector<std::string>{"(error no_more_player_or_goalie_or_illegal_client_version)"});
   EXPECT_EQ(connect(st, 4, "(init B (version 19))").at(0), "(init r 1 before_kick_off)");
-  EXPECT_EQ(connect(st, 5, "(init C (version 19))"), std::vector<std::string>{"(error no_more_team_or_player_or_goalie)"});
+  // A third team name: Stadium::initPlayer answers "(error no_more_team)".
+  EXPECT_EQ(connect(st, 5, "(init C (version 19))"), std::vector<std::string>{"(error no_more_team)"});
   EXPECT_EQ(connect(st, 6, "(init ThisNameIsTooLong1 (version 19))"),
             std::vector<std::string>{"(error illegal_teamname_or_too_long_teamname)"});
   EXPECT_EQ(connect(st, 7, "(init A (versio 19))"), std::vector<std::string>{"(error illegal_command_form)"});

@@ -43,6 +43,9 @@ struct Datagram {
   /// Send it from the shared port the client wrote to, not from its own reply socket
   /// (the answer to a known client writing to the shared port).
   bool from_shared_port = false;
+  /// zlib level the client asked for with `(compression N)` (compression.h), -1 = plain.
+  /// The UDP runner compresses; the in-process fast mode hands the plain text over.
+  int compression = -1;
 };
 
 enum class ClientKind : std::uint8_t { None, Player, OnlineCoach, Trainer, Monitor };

@@ -77,6 +77,14 @@ void place_ball(World& w, Outbox& out, PlayMode m, int side, Vec2 pos);
 void kick_off(World& w, Outbox& out);
 /// Stadium::dropBall (offline coach `(drop_ball)`): drop ball at pos then play_on.
 void drop_ball(World& w, Outbox& out, Vec2 pos);
+/// Stadium::callFoul (monitor `(dispfoul X Y SIDE)`, SIDE ±1): nothing in a penalty
+/// shoot-out; the referee says foul_r for a left free kick (foul_l for right), free kick for
+/// `side` at pos truncated to the pitch, players put back into the field.
+void call_foul_at(World& w, Outbox& out, int side, Vec2 pos);
+/// Stadium::yellowCard / redCard (monitor `(dispcard)`): nothing for a disabled player; a
+/// second yellow card is a red one.
+void give_yellow_card(World& w, Outbox& out, int index);
+void give_red_card(World& w, Outbox& out, int index);
 /// Referee::awardDropBall (moved out of both penalty areas first).
 void award_drop_ball(World& w, Outbox& out, Vec2 pos);
 /// Stadium::placePlayersInField: enabled players outside ±57.5 × ±39 onto its boundary.
