@@ -374,7 +374,12 @@ struct Stadium::Impl {
   // ---------------------------------------------------------------- outbox
   void handle(sim::Outbox& out) {
     sim::World& W = w();
-    for (auto& [i, t] : out.to_player) send_player(i, std::move(t));
+    for (auto& [i, t] : out.to_player) {
+      // Player::clang: after its ok the player's own online coach (v8+) is told the range.
+      const bool clang_ok = starts_with(t, "(ok clang (ver ");
+      send_player(i, std::move(t));
+      if (clang_ok) tell_coach_clang(i);
+    }
     // Player::compression: the (ok compression N) above goes out plain, everything after it
     // at the new level (a negative level switches it off).
     for (const auto& [i, level] : out.compression)
@@ -400,6 +405,18 @@ struct Stadium::Impl {
     for (int i : out.sense_body_requests) send_player(i, sim::sense_body_message(W, i));
     for (int i : out.byes) drop_player(i);
     out.clear();
+  }
+
+  /// OnlineCoach::sendPlayerClangVer for one player.
+  void tell_coach_clang(int index) {
+    const sim::World& W = w();
+    const sim::Player& p = W.player(index);
+    const int side = sim::team_of_side(p.side);
+    const auto& cs = W.coach_sensors[static_cast<std::size_t>(side)];
+    if (!coach_ep[static_cast<std::size_t>(side)] || !cs.connected || sim::protocol_of(cs.version) < 8) return;
+    send_coach(side, "(clang (ver (p \"" + W.teams[static_cast<std::size_t>(side)].name + "\" " + std::to_string(p.unum) +
+                         (p.goalie ? " goalie" : "") + ") " + std::to_string(p.clang_min) + " " +
+                         std::to_string(p.clang_max) + "))");
   }
 
   void drop_player(int index) {

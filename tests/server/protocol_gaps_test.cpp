@@ -4,6 +4,7 @@
 // (Stadium::initPlayer) and the online coach's change_player_type (OnlineCoach::
 // change_player_type, change_player_type_goalie, Team's type counters).
 #include <gtest/gtest.h>
+#include <zlib.h>
 
 #include <algorithm>
 #include <string>
@@ -403,6 +404,74 @@ TEST(ChangePlayerType, TrainerBroadcastsFirstAndCountsAfterKickOff) {
   EXPECT_EQ(all[1].text, "(ok change_player_type A 1 5)");
   EXPECT_EQ(texts(say(st, 6, "(change_player_type A 1 goalie)", ServerPort::Trainer)),
             std::vector<std::string>{"(error illegal_command_form)"});
+}
+
+// ------------------------------------------------------------------ against the fixtures
+
+struct TranscriptLine {
+  bool c2s = false;
+  std::string text;
+};
+
+std::vector<TranscriptLine> read_transcript(const std::string& path) {
+  std::vector<TranscriptLine> out;
+  gzFile f = gzopen(path.c_str(), "rb");
+  if (!f) return out;
+  std::string line;
+  char buf[65536];
+  while (gzgets(f, buf, sizeof buf)) {
+    line += buf;
+    if (line.empty() || line.back() != '\n') continue;
+    line.pop_back();
+    const auto a = line.find('\t');
+    const auto b = a == std::string::npos ? a : line.find('\t', a + 1);
+    if (b != std::string::npos) out.push_back({line.compare(a + 1, 3, "C2S") == 0, line.substr(b + 1)});
+    line.clear();
+  }
+  gzclose(f);
+  return out;
+}
+
+TEST(Fixtures, CoachChangePlayerTypeRepliesAsTheRealServer) {
+  const auto tr = read_transcript(std::string(GLIDERS_FIXTURES) + "/transcripts/coach.txt.gz");
+  ASSERT_FALSE(tr.empty()) << "fixture missing";
+  std::vector<std::string> commands, expected;
+  for (const auto& l : tr) {
+    if (l.c2s && starts(l.text, "(change_player_type ")) commands.push_back(l.text);
+    if (!l.c2s && !commands.empty() && starts(l.text, "(see_global")) break;
+    if (!l.c2s && (starts(l.text, "(change_player_type ") || starts(l.text, "(ok change_player_type "))) expected.push_back(l.text);
+  }
+  ASSERT_EQ(commands.size(), 11u);
+  ASSERT_EQ(expected.size(), 22u);
+  Stadium st(quiet());
+  for (Endpoint e = 1; e <= 11; ++e)
+    connect(st, e, e == 1 ? "(init HELIOS_A (version 18) (goalie))" : "(init HELIOS_A (version 18))");
+  for (Endpoint e = 12; e <= 22; ++e)
+    connect(st, e, e == 12 ? "(init HELIOS_B (version 18) (goalie))" : "(init HELIOS_B (version 18))");
+  connect(st, 40, "(init HELIOS_A (version 18))", ServerPort::OnlineCoach);
+  for (const auto& c : commands) st.receive(40, ServerPort::OnlineCoach, true, c);
+  st.receive_phase();
+  EXPECT_EQ(texts(to(st.take_outgoing(), 40)), expected);
+}
+
+TEST(Fixtures, PlayerClangRangeReachesItsCoach) {
+  // coach.txt: a player declaring (clang (ver 7 8)) after the coach connected.
+  Stadium st(quiet());
+  connect(st, 1, "(init HELIOS_A (version 18) (goalie))");
+  connect(st, 2, "(init HELIOS_B (version 18))");
+  connect(st, 40, "(init HELIOS_A (version 18))", ServerPort::OnlineCoach);
+  connect(st, 41, "(init HELIOS_B (version 18))", ServerPort::OnlineCoach);
+  connect(st, 9, "(init HELIOS_A (version 18))");
+  st.receive(9, ServerPort::Player, true, "(ear (off opp))(clang (ver 7 8))");
+  st.receive(1, ServerPort::Player, true, "(clang (ver 7 8))");
+  st.receive_phase();
+  const auto d = st.take_outgoing();
+  EXPECT_EQ(texts(to(d, 9)), std::vector<std::string>{"(ok clang (ver 7 8))"});
+  auto coach = texts(to(d, 40));
+  std::sort(coach.begin(), coach.end());  // the receive order of two players is shuffled
+  EXPECT_EQ(coach, (std::vector<std::string>{"(clang (ver (p \"HELIOS_A\" 1 goalie) 7 8))",
+                                             "(clang (ver (p \"HELIOS_A\" 2) 7 8))"}));
+  EXPECT_TRUE(to(d, 41).empty());  // only the player's own coach
 }
 
 }  // namespace
