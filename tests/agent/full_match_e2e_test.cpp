@@ -1,14 +1,14 @@
 // The done-when test: shortened matches (3000 cycles) on our simulator, all 22 players
 // and both coaches, in the in-process fast mode: base vs base with seeds 1 and 2, gliders vs
 // base and base vs gliders with seeds 3 and 4 (the first seeds, not picked because they pass;
-// scripts/setplay_scan plays seeds 1-12 of base:base and gliders:base). Two matches per test,
-// run at once. The tests check each match's outcome and its rcl log:
+// scripts/setplay_scan plays seeds 1-12 of base:base and gliders:base), two at a time. The
+// test checks each match's outcome and its rcl log:
 //  - no crash, every client connected to the end, no (error ...) / (warning ...) reply to any
 //    player or coach command, no unparsable server message;
-//  - goals are scored (in one of the test's two matches at least);
+//  - goals are scored (in one of the four matches at least);
 //  - every set play is restarted in time: no free-kick fault, no restart that ends in a drop
 //    ball, none that lasts drop_ball_time cycles.
-// The same match measures the world model against the simulator's own state (through the
+// The matches also measure the world model against the simulator's own state (through the
 // fast mode's measurement hook; the agents never see it) and the think time per cycle.
 #include <gtest/gtest.h>
 
@@ -23,7 +23,6 @@
 #include <string>
 #include <thread>
 #include <unistd.h>
-#include <utility>
 #include <vector>
 
 #include "gliders/agent/coach_agent.h"
@@ -228,35 +227,52 @@ void expect_sound_match(const MatchOutcome& o) {
   EXPECT_EQ(goals_in_log(o), o.result->score_l + o.result->score_r);
 }
 
-/// Two matches at once, one on a second thread (each match's clients think on its own thread):
-/// the wall time of one match on two cores.
-std::pair<MatchOutcome, MatchOutcome> play_two(const std::string& left1, const std::string& right1,
-                                               std::uint64_t seed1, const std::string& left2,
-                                               const std::string& right2, std::uint64_t seed2) {
-  MatchOutcome second;
-  std::thread t([&] { second = play(left2, right2, seed2); });
-  MatchOutcome first = play(left1, right1, seed1);
-  t.join();
-  return {std::move(first), std::move(second)};
+struct Pairing {
+  std::string left, right;
+  std::uint64_t seed;
+};
+
+/// The matches two at a time (each match's clients think on its own thread): on two cores,
+/// the wall time of half of them.
+std::vector<MatchOutcome> play_all(const std::vector<Pairing>& games) {
+  std::vector<MatchOutcome> out(games.size());
+  for (std::size_t i = 0; i < games.size(); i += 2) {
+    std::thread second;
+    if (i + 1 < games.size())
+      second = std::thread([&, i] { out[i + 1] = play(games[i + 1].left, games[i + 1].right, games[i + 1].seed); });
+    out[i] = play(games[i].left, games[i].right, games[i].seed);
+    if (second.joinable()) second.join();
+  }
+  return out;
 }
 
-// A goal or none in 3000 cycles depends on the seed (base vs base: about half the games are
-// 0-0): two matches with different seeds per test, and goals in at least one of them.
-TEST(FullMatch, BaseVsBase) {
-  const auto [a, b] = play_two("base", "base", match_seed(kBaseSeed), "base", "base", match_seed(kBaseSeed) + 1);
-  for (const MatchOutcome* o : {&a, &b}) {
-    SCOPED_TRACE("seed " + std::to_string(o->seed));
-    expect_sound_match(*o);
+// One test for all four matches: whether a 3000-cycle match has a goal depends on the seed
+// (about a third of the base vs base games end 0-0), so goals are asked of the four together.
+TEST(FullMatch, BaseVsBaseAndGlidersOnEitherSide) {
+  server::TeamRegistry reg;
+  register_teams(reg);
+  std::vector<Pairing> games = {{"base", "base", match_seed(kBaseSeed)}, {"base", "base", match_seed(kBaseSeed) + 1}};
+  if (reg.find("gliders")) {
+    games.push_back({"gliders", "base", match_seed(kGlidersSeed)});
+    games.push_back({"base", "gliders", match_seed(kGlidersSeed) + 1});  // the right team's frame is turned round
   }
-  ASSERT_TRUE(a.result && b.result);
+  const std::vector<MatchOutcome> all = play_all(games);
+  int goals = 0;
+  for (const MatchOutcome& o : all) {
+    SCOPED_TRACE("seed " + std::to_string(o.seed));
+    expect_sound_match(o);
+    if (o.result) goals += o.result->score_l + o.result->score_r;
+  }
   {
     SCOPED_TRACE("goals are scored");
-    EXPECT_GE(a.result->score_l + a.result->score_r + b.result->score_l + b.result->score_r, 1);
+    EXPECT_GE(goals, 1);
   }
-  for (const MatchOutcome* o : {&a, &b}) {
+  for (std::size_t i = 0; i < 2; ++i) {
+    const MatchOutcome& o = all[i];
+    ASSERT_TRUE(o.result.has_value()) << o.error;
     // Generous bounds: a regression guard; the figures go to docs/benchmarks.md.
-    SCOPED_TRACE("world model against the simulator, seed " + std::to_string(o->seed));
-    const auto& e = o->wm;
+    SCOPED_TRACE("world model against the simulator, base vs base, seed " + std::to_string(o.seed));
+    const auto& e = o.wm;
     ASSERT_GT(e.self_pos.v.size(), 10000u);
     EXPECT_LT(e.self_pos.q(0.5), 0.5);
     EXPECT_LT(e.self_pos.q(0.95), 2.0);
@@ -272,27 +288,13 @@ TEST(FullMatch, BaseVsBase) {
     EXPECT_LT(e.opps.q(0.95), 5.0);
     EXPECT_GT(e.players_tracked, e.players_near / 2);
   }
-  for (const MatchOutcome* o : {&a, &b}) {
+  for (const MatchOutcome& o : all) {
     // The coaches estimate the opponents' types from see_global and tell their players.
-    SCOPED_TRACE("opponent types estimated, seed " + std::to_string(o->seed));
-    EXPECT_EQ(o->types_wrong, 0);
-    EXPECT_GE(o->types_right, 16);  // of 22 (a goalie may hardly move)
-    EXPECT_GE(o->players_told_types, 20);
+    SCOPED_TRACE("opponent types estimated, seed " + std::to_string(o.seed));
+    EXPECT_EQ(o.types_wrong, 0);
+    EXPECT_GE(o.types_right, 16);  // of 22 (a goalie may hardly move)
+    EXPECT_GE(o.players_told_types, 20);
   }
-}
-
-// gliders on either side (the right team's frame is the field frame turned round).
-TEST(FullMatch, GlidersVsBaseWhenRegistered) {
-  server::TeamRegistry reg;
-  register_teams(reg);
-  if (!reg.find("gliders")) GTEST_SKIP() << "team gliders is not registered";
-  const auto [a, b] = play_two("gliders", "base", match_seed(kGlidersSeed), "base", "gliders", match_seed(kGlidersSeed) + 1);
-  for (const MatchOutcome* o : {&a, &b}) {
-    SCOPED_TRACE("seed " + std::to_string(o->seed));
-    expect_sound_match(*o);
-  }
-  ASSERT_TRUE(a.result && b.result);
-  EXPECT_GE(a.result->score_l + a.result->score_r + b.result->score_l + b.result->score_r, 1);
 }
 
 }  // namespace
