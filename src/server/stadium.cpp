@@ -776,6 +776,32 @@ struct Stadium::Impl {
     send(c.ep, "(ok change_player_type " + std::to_string(unum) + " goalie)");
   }
 
+  /// OnlineCoach::team_graphic: `(team_graphic (X Y "W H NCOLORS CPP" COLORS... ROWS...))`,
+  /// before the kick-off only, 8x8 tiles at X < 32, Y < 8 (a bad location is only warned about).
+  void team_graphic(Conn& c, const sexp::View& v) {
+    if (w().mode != PlayMode::BeforeKickOff) return send(c.ep, "(warning only_before_kick_off)");
+    if (v.size() < 2 || !v[1].is_list() || v[1].size() < 2 || !v[1][0].as_int() || !v[1][1].as_int() ||
+        *v[1][0].as_int() < 0 || *v[1][1].as_int() < 0)
+      return send(c.ep, "(error illegal_command_form)");
+    const sexp::View g = v[1];
+    const long long x = *g[0].as_int(), y = *g[1].as_int();
+    if (x >= 32 || y >= 8) send(c.ep, "(warning invalid_tile_location)");
+    // XPMHolder: a header "W H NCOLORS CPP", NCOLORS colour lines, H rows of W*CPP characters.
+    std::vector<std::string_view> lines;
+    for (std::size_t i = 2; i < g.size(); ++i)
+      if (g[i].is_string()) lines.push_back(g[i].text());
+    int width = 0, height = 0, colors = 0, cpp = 0;
+    const bool header = !lines.empty() &&
+                        std::sscanf(std::string(lines[0]).c_str(), "%d %d %d %d", &width, &height, &colors, &cpp) == 4;
+    bool valid = header && width > 0 && height > 0 && colors > 0 && cpp > 0 &&
+                 lines.size() == static_cast<std::size_t>(1 + colors + height);
+    for (std::size_t r = 1 + static_cast<std::size_t>(std::max(colors, 0)); valid && r < lines.size(); ++r)
+      valid = lines[r].size() == static_cast<std::size_t>(width) * static_cast<std::size_t>(cpp);
+    if (!valid) return send(c.ep, "(error invalid_xpm_data)");
+    if (width != 8 || height != 8) return send(c.ep, "(warning invalid_tile_size)");
+    send(c.ep, "(ok team_graphic " + std::to_string(x) + " " + std::to_string(y) + ")");
+  }
+
   bool freeform_allowed() const {
     const sim::World& W = s.w_;
     if (W.mode != PlayMode::PlayOn) return true;
@@ -824,10 +850,7 @@ struct Stadium::Impl {
       } else if (h == "say") {
         send(c.ep, "(error could_not_parse_say)");
       } else if (h == "team_graphic") {
-        if (v.size() == 2 && v[1].is_list() && v[1].size() >= 2 && v[1][0].as_int() && v[1][1].as_int())
-          send(c.ep, "(ok team_graphic " + std::string(v[1][0].text()) + " " + std::string(v[1][1].text()) + ")");
-        else
-          send(c.ep, "(error illegal_command_form)");
+        team_graphic(c, v);
       } else if (h == "bye") {
         coach_ep[static_cast<std::size_t>(c.slot)].reset();
         cs.connected = false;
@@ -864,39 +887,8 @@ struct Stadium::Impl {
           sim::referee::change_play_mode(W, out, *m);
           send(c.ep, "(ok change_mode)");
         }
-      } else if (h == "move" && v.size() >= 4 && v[1].is_list()) {
-        const sexp::View obj = v[1];
-        std::vector<double> nums;
-        for (std::size_t i = 2; i < v.size(); ++i)
-          if (auto d = v[i].as_double()) nums.push_back(*d);
-        if (nums.size() != v.size() - 2 || nums.size() == 4 || nums.size() < 2 || nums.size() > 5) {
-          send(c.ep, "(error illegal_command_form)");
-          continue;
-        }
-        if (obj.head() == "ball") {
-          W.ball.pos = {nums[0], nums[1]};
-          W.ball.vel = nums.size() == 5 ? Vec2{nums[3], nums[4]} : Vec2{0, 0};
-          W.ball.acc = {0, 0};
-          W.ball_catcher = -1;
-          send(c.ep, "(ok move)");
-        } else if (obj.head() == "player" && obj.size() == 3 && obj[2].as_int()) {
-          int side = -1;
-          for (int t = 0; t < 2; ++t)
-            if (!W.teams[static_cast<std::size_t>(t)].name.empty() && W.teams[static_cast<std::size_t>(t)].name == obj[1].text()) side = t;
-          const int unum = static_cast<int>(*obj[2].as_int());
-          if (side < 0 || unum < 1 || unum > 11) {
-            send(c.ep, "(error illegal_object_form)");
-            continue;
-          }
-          sim::Player& p = W.player(sim::player_index(side == 0 ? sim::kLeft : sim::kRight, unum));
-          p.pos = {nums[0], nums[1]};
-          if (nums.size() >= 3) p.body = p.pending_body = std::clamp(nums[2], -180.0, 180.0);
-          if (nums.size() == 5) p.vel = {nums[3], nums[4]};
-          sim::resolve_collisions(W, out);
-          send(c.ep, "(ok move)");
-        } else {
-          send(c.ep, "(error illegal_object_form)");
-        }
+      } else if (h == "move") {
+        send(c.ep, v.size() >= 2 && v[1].is_list() ? coach_move(v, out) : std::string("(error illegal_object_form)"));
       } else if (h == "look") {
         send(c.ep, sim::see_global_message(W, -1, true));
       } else if (h == "team_names") {
@@ -951,6 +943,41 @@ struct Stadium::Impl {
       }
       handle(out);
     }
+  }
+
+  /// Coach::parse_move / Monitor::coach_move: `(move OBJECT X Y [A [VX VY]])`, the reply text.
+  std::string coach_move(const sexp::View& v, sim::Outbox& out) {
+    sim::World& W = w();
+    const sexp::View obj = v[1];
+    // sscanf " ( move ( %127[^)] ) %lf %lf %lf %lf %lf ) ": the leading numbers count.
+    std::vector<double> nums;
+    for (std::size_t i = 2; i < v.size() && nums.size() < 5; ++i) {
+      const auto d = v[i].as_double();
+      if (!d || std::isnan(*d)) break;
+      nums.push_back(*d);
+    }
+    if (nums.size() < 2) return "(error illegal_object_form)";
+    if (nums.size() == 4) return "(error illegal_command_form)";
+    if (obj.head() == "ball") {
+      W.ball.pos = {nums[0], nums[1]};
+      W.ball.vel = nums.size() == 5 ? Vec2{nums[3], nums[4]} : Vec2{0, 0};
+      W.ball.acc = {0, 0};
+      W.ball_catcher = -1;
+      return "(ok move)";
+    }
+    if (obj.head() != "player" || obj.size() != 3 || !obj[2].as_int()) return "(error illegal_object_form)";
+    int side = -1;
+    for (int t = 0; t < 2; ++t)
+      if (!W.teams[static_cast<std::size_t>(t)].name.empty() && W.teams[static_cast<std::size_t>(t)].name == obj[1].text()) side = t;
+    const long long unum = *obj[2].as_int();
+    if (unum < 1 || unum > 11) return "(error illegal_object_form)";
+    if (side < 0) return "(ok move)";  // Stadium::movePlayer finds nobody; the ok is sent anyway
+    sim::Player& p = W.player(sim::player_index(side == 0 ? sim::kLeft : sim::kRight, static_cast<int>(unum)));
+    p.pos = {nums[0], nums[1]};
+    if (nums.size() >= 3) p.body = p.pending_body = std::clamp(nums[2], -180.0, 180.0);
+    if (nums.size() == 5) p.vel = {nums[3], nums[4]};
+    sim::resolve_collisions(W, out);
+    return "(ok move)";
   }
 
   /// Monitor side (1 left, -1 right) and unum to a player slot; nullopt otherwise.
@@ -1031,6 +1058,11 @@ struct Stadium::Impl {
       if (!pm) return board_to(c.ep, "(error illegal_mode)");
       sim::referee::change_play_mode(W, out, *pm);
       board_to(c.ep, "(ok change_mode)");
+    } else if (starts_with(msg, "(move")) {
+      auto doc = sexp::parse(msg);
+      if (!doc || doc->size() == 0 || (*doc)[0].size() < 2 || !(*doc)[0][1].is_list())
+        return board_to(c.ep, "(error illegal_object_form)");
+      board_to(c.ep, coach_move((*doc)[0], out));
     } else if (starts_with(msg, "(recover")) {
       for (int i = 0; i < sim::kNumPlayers; ++i)
         if (W.player(i).enabled) sim::recover_all(W, i);
@@ -1038,8 +1070,8 @@ struct Stadium::Impl {
     } else if (starts_with(msg, "(check_ball")) {
       board_to(c.ep, check_ball_text());
     } else {
-      // (move ...) is the trainer's command, not repeated here; monitor.cpp's
-      // change_player_type test compares the whole text with a bare name and never matches.
+      // monitor.cpp's change_player_type test compares the whole text with a bare name and
+      // never matches, so it ends here too.
       board_to(c.ep, "(error illegal_command_form)");
     }
   }

@@ -406,6 +406,66 @@ TEST(ChangePlayerType, TrainerBroadcastsFirstAndCountsAfterKickOff) {
             std::vector<std::string>{"(error illegal_command_form)"});
 }
 
+// ------------------------------------------------------------------ coach odds and ends
+
+std::string tile(int w, int h) {
+  std::string t = "\"" + std::to_string(w) + " " + std::to_string(h) + " 2 1\" \"a c #000000\" \"b c #ffffff\"";
+  for (int r = 0; r < h; ++r) t += " \"" + std::string(static_cast<std::size_t>(w), r % 2 ? 'a' : 'b') + "\"";
+  return t;
+}
+
+TEST(OnlineCoach, TeamGraphic) {
+  CoachGame g;
+  EXPECT_EQ(g.coach("(team_graphic (3 4 " + tile(8, 8) + "))"), std::vector<std::string>{"(ok team_graphic 3 4)"});
+  EXPECT_EQ(g.coach("(team_graphic (40 4 " + tile(8, 8) + "))"),
+            (std::vector<std::string>{"(warning invalid_tile_location)", "(ok team_graphic 40 4)"}));
+  EXPECT_EQ(g.coach("(team_graphic (1 1 " + tile(4, 8) + "))"), std::vector<std::string>{"(warning invalid_tile_size)"});
+  EXPECT_EQ(g.coach("(team_graphic (1 1 \"8 8 2 1\" \"a c #000000\"))"), std::vector<std::string>{"(error invalid_xpm_data)"});
+  EXPECT_EQ(g.coach("(team_graphic x)"), std::vector<std::string>{"(error illegal_command_form)"});
+  g.st.kick_off();
+  g.st.take_outgoing();
+  EXPECT_EQ(g.coach("(team_graphic (3 4 " + tile(8, 8) + "))"), std::vector<std::string>{"(warning only_before_kick_off)"});
+}
+
+TEST(Trainer, MoveForms) {
+  StadiumOptions o = quiet();
+  o.sp.coach = true;
+  Stadium st(o);
+  connect(st, 1, "(init A (version 19))");
+  connect(st, 6, "(init (version 19))", ServerPort::Trainer);
+  auto cmd = [&](const std::string& t) { return texts(say(st, 6, t, ServerPort::Trainer)); };
+  // Coach::parse_move: fewer than two numbers is an object error, four a form error; an
+  // unknown team still gets the ok (movePlayer just finds nobody).
+  EXPECT_EQ(cmd("(move (ball) 1)"), std::vector<std::string>{"(error illegal_object_form)"});
+  EXPECT_EQ(cmd("(move (ball) 1 2 3 4)"), std::vector<std::string>{"(error illegal_command_form)"});
+  EXPECT_EQ(cmd("(move (player Z 1) 1 2)"), std::vector<std::string>{"(ok move)"});
+  EXPECT_EQ(cmd("(move (player A 12) 1 2)"), std::vector<std::string>{"(error illegal_object_form)"});
+  EXPECT_EQ(cmd("(move (player A 1) 7 8 30 0.5 0)"), std::vector<std::string>{"(ok move)"});
+  EXPECT_DOUBLE_EQ(st.world().player(0).pos.x, 7.0);
+  EXPECT_DOUBLE_EQ(st.world().player(0).vel.x, 0.5);
+}
+
+TEST(Monitor, CoachModeCommands) {
+  StadiumOptions o = quiet();
+  o.sp.coach = true;
+  Stadium st(o);
+  connect(st, 1, "(init A (version 19))");
+  connect(st, 9, "(dispinit version 5)");
+  auto cmd = [&](const std::string& t) { return texts(say(st, 9, t)); };
+  EXPECT_EQ(cmd("(move (ball) 3 4)"), std::vector<std::string>{"(msg 0 1 \"(ok move)\")"});
+  EXPECT_DOUBLE_EQ(st.world().ball.pos.x, 3.0);
+  EXPECT_EQ(cmd("(change_mode play_on)"), std::vector<std::string>{"(msg 0 1 \"(ok change_mode)\")"});
+  EXPECT_EQ(st.world().mode, PlayMode::PlayOn);
+  EXPECT_EQ(cmd("(change_mode nonsense)"), std::vector<std::string>{"(msg 0 1 \"(error illegal_mode)\")"});
+  EXPECT_EQ(cmd("(recover)"), std::vector<std::string>{"(msg 0 1 \"(ok recover)\")"});
+  EXPECT_EQ(cmd("(check_ball)"), std::vector<std::string>{"(msg 0 1 \"(ok check_ball 0 in_field)\")"});
+  EXPECT_EQ(cmd("(look)"), std::vector<std::string>{"(msg 0 1 \"(error illegal_command_form)\")"});
+  // Without coach mode these are errors.
+  Stadium plain(quiet());
+  connect(plain, 9, "(dispinit version 5)");
+  EXPECT_EQ(texts(say(plain, 9, "(move (ball) 3 4)")), std::vector<std::string>{"(msg 0 1 \"(error illegal_command_form)\")"});
+}
+
 // ------------------------------------------------------------------ against the fixtures
 
 struct TranscriptLine {
