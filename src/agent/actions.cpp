@@ -186,8 +186,9 @@ bool ActionContext::try_pass(const ChainState& from, const PlayerObject& m, Vec2
   }
   ++checks_;
   const Vec2 vel = (target - from.ball).with_length(speed);
-  const int margin = path_margin(s, from.ball, vel, receive + 2, true, cfg_.min_pass_margin, kMarginCap);
-  if (margin < cfg_.min_pass_margin) return false;
+  const int need = cfg_.min_pass_margin - (target.x > cfg_.contested_from_x ? 1 : 0);
+  const int margin = path_margin(s, from.ball, vel, receive + 2, true, need, kMarginCap);
+  if (margin < need) return false;
   if (kind != ActionKind::ThroughPass && from.ball.x > 30.0 && std::fabs(from.ball.y) > 14.0 && in_penalty_area(target))
     kind = ActionKind::Cross;
   ActionCandidate c;
@@ -256,8 +257,10 @@ void ActionContext::add_dribbles(const ChainState& from, std::vector<ActionCandi
     }
     ++checks_;
     const Vec2 vel = (target - from.ball).with_length(speed);
-    const int margin = path_margin(s, from.ball, vel, n + 2, false, cfg_.min_dribble_margin + (kind == ActionKind::SelfPass ? 1 : 0), kMarginCap);
-    if (margin < cfg_.min_dribble_margin + (kind == ActionKind::SelfPass ? 1 : 0)) return;
+    const int need = cfg_.min_dribble_margin + (kind == ActionKind::SelfPass ? 1 : 0) -
+                     (target.x > cfg_.contested_from_x ? 1 : 0);
+    const int margin = path_margin(s, from.ball, vel, n + 2, false, need, kMarginCap);
+    if (margin < need) return;
     ActionCandidate c;
     c.kind = kind;
     c.plan.kind = std::string(action_family(kind));

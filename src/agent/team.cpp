@@ -46,9 +46,8 @@ std::optional<BaseConfig> team_config(std::string_view name) {
       if (t.holder == HolderEvaluation::Tactics) {
         // The tactics evaluator takes contested (margin 0) actions aimed at the goal in their
         // third (EvalConfig::attack_risk_x) and rejects the others itself (accepts()): the
-        // generator must offer them. Tropism keeps the generator's safe-only floor.
-        cfg.search.gen.min_pass_margin = 0;
-        cfg.search.gen.min_dribble_margin = 0;
+        // generator must offer contested candidates there. Tropism keeps the safe-only floor.
+        cfg.search.gen.contested_from_x = cfg.search.eval.attack_risk_x;
       }
       return cfg;
     }

@@ -2,6 +2,8 @@
 // candidate carries its result state.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <algorithm>
 #include <set>
 
@@ -98,6 +100,38 @@ TEST(Actions, ShotOnlyInRangeAndItScores) {
   EXPECT_GT(shots.front().plan.target.x, 52.5);
   Scene far = make_scene({0, 0}, 0.0, {0.6, 0.0});
   EXPECT_TRUE(of_kind(generate_actions(far), ActionKind::Shoot).empty());
+}
+
+TEST(Actions, ContestedCandidatesOnlyBeyondTheGivenX) {
+  int contested = 0;
+  for (int k = 0; k < 40; ++k) {  // crowded attacking scenes, opponents shifted differently each time
+    Scene s = make_scene({28, 0}, 0.0, {28.6, 0.0});
+    int unum = 7;
+    for (Vec2 p : {Vec2{38, -6}, Vec2{40, 6}, Vec2{33, 12}}) s.teammates.push_back(player(Team::Ours, unum++, p));
+    unum = 2;
+    int i = 0;
+    for (Vec2 p : {Vec2{35, -3}, Vec2{37, 3}, Vec2{41, 0}, Vec2{33, 7}, Vec2{44, -8}, Vec2{30, -4}}) {
+      ++i;
+      const Vec2 shift{3.0 * std::sin(1.7 * k + i), 3.0 * std::cos(2.3 * k + 2 * i)};
+      s.opponents.push_back(player(Team::Theirs, unum++, p + shift, 180.0));
+    }
+    ActionGenConfig cfg;
+    const auto safe = generate_actions(s, cfg);
+    cfg.contested_from_x = 30.0;
+    const auto more = generate_actions(s, cfg);
+    int here = 0;
+    for (const auto& a : more) {
+      if (a.margin >= 1 && a.kind != ActionKind::SelfPass) continue;
+      if (a.kind == ActionKind::SelfPass && a.margin >= 2) continue;
+      ++here;
+      EXPECT_GT(a.plan.target.x, 30.0) << action_kind_name(a.kind);
+      EXPECT_GE(a.margin, 0);
+    }
+    // the safe candidates are all still there, the contested ones come on top
+    EXPECT_EQ(more.size(), safe.size() + static_cast<std::size_t>(here)) << k;
+    contested += here;
+  }
+  EXPECT_GT(contested, 0);
 }
 
 TEST(Actions, HoldOnlyWhenNoOpponentIsClose) {

@@ -158,10 +158,11 @@ TEST(Teams, ConfigurationsByName) {
   EXPECT_EQ(team_config("gliders_position")->holder, HolderEvaluation::Tropism);
   EXPECT_FALSE(team_config("nope").has_value());
   // the tactics holder lets the generator offer contested candidates (accepts() filters them)
-  EXPECT_EQ(team_config("gliders")->search.gen.min_pass_margin, 0);
-  EXPECT_EQ(team_config("gliders_holder")->search.gen.min_dribble_margin, 0);
-  EXPECT_EQ(team_config("base")->search.gen.min_pass_margin, 1);
-  EXPECT_EQ(team_config("gliders_position")->search.gen.min_pass_margin, 1);
+  const double risk_x = EvalConfig{}.attack_risk_x;
+  EXPECT_EQ(team_config("gliders")->search.gen.contested_from_x, risk_x);
+  EXPECT_EQ(team_config("gliders_holder")->search.gen.contested_from_x, risk_x);
+  EXPECT_GT(team_config("base")->search.gen.contested_from_x, 100.0);
+  EXPECT_GT(team_config("gliders_position")->search.gen.contested_from_x, 100.0);
 }
 
 }  // namespace

@@ -69,6 +69,10 @@ struct ActionCandidate {
 struct ActionGenConfig {
   int min_pass_margin = 1;        ///< opponents must lag at least this many steps
   int min_dribble_margin = 1;
+  /// Candidates whose target lies beyond this x need one step less (a contested ball in their
+  /// third); the evaluator decides which of those it accepts (Evaluator::accepts). A huge
+  /// value (the default) = never.
+  double contested_from_x = 1e9;
   int min_shot_margin = 1;
   double max_pass_dist = 38.0;
   double min_pass_dist = 3.0;

@@ -42,7 +42,7 @@ struct EvalConfig {
   double result_openness_cap = 8.0;    ///< nearest opponent (a free receiver), up to the cap
   /// A Goal-tactic result beyond this x may have margin 0 (the opponent arrives with the ball)
   /// instead of the usual 1: the goal is worth that risk. 0 = never. The generator must offer
-  /// such candidates (ActionGenConfig min margins 0), see team.cpp.
+  /// such candidates (ActionGenConfig::contested_from_x), see team.cpp.
   double attack_risk_x = 30.0;
   int min_margin = 1;                  ///< the margin every other accepted action keeps
 };
