@@ -170,10 +170,20 @@ struct Stadium::Impl {
         if (!plain) continue;
         raw = std::move(*plain);
       }
+      if (s.opts_.warn_unterminated && !raw.empty() && raw.back() != '\0') warn_unterminated(c);
       text = std::string(strip_nul(raw));
       return true;
     }
     return false;
+  }
+  /// parseMsg of Player / Coach / Monitor for a datagram without its final NUL.
+  void warn_unterminated(const Conn& c) {
+    static constexpr const char* kWarning = "(warning message_not_null_terminated)";
+    if (c.kind == ClientKind::Monitor) {
+      if (c.version >= 2) board_to(c.ep, kWarning);
+    } else if (c.version >= 8) {
+      send(c.ep, kWarning);
+    }
   }
   /// Monitor::sendMsg: a board message to this monitor only.
   void board_to(Endpoint m, const std::string& text) {

@@ -138,6 +138,7 @@ Result<void> UdpServer::bind() {
   o.sp.port = I.player.local_endpoint().port();
   o.sp.coach_port = I.trainer.local_endpoint().port();
   o.sp.olcoach_port = I.olcoach.local_endpoint().port();
+  o.warn_unterminated = true;
   I.st = std::make_unique<Stadium>(std::move(o));
   return {};
 }

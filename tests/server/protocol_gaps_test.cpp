@@ -156,6 +156,25 @@ TEST(Compression, CoachesAndMonitors) {
   EXPECT_EQ(shows[0].compression, 2);
 }
 
+TEST(Datagrams, MissingNulIsWarnedAboutOnTheNetwork) {
+  StadiumOptions o = quiet();
+  o.warn_unterminated = true;  // as the UDP runner sets it
+  Stadium st(o);
+  connect(st, 1, "(init A (version 19))");
+  connect(st, 2, "(init A (version 7))");
+  connect(st, 9, "(dispinit version 5)");
+  EXPECT_EQ(texts(say(st, 1, std::string("(score)") + '\0')), std::vector<std::string>{"(score 0 0 0)"});
+  EXPECT_EQ(texts(say(st, 1, "(score)")),
+            (std::vector<std::string>{"(warning message_not_null_terminated)", "(score 0 0 0)"}));
+  EXPECT_EQ(texts(say(st, 2, "(score)")), std::vector<std::string>{"(score 0 0 0)"});  // before protocol 8: no warning
+  EXPECT_EQ(texts(say(st, 9, "(dispstart)")).at(0), "(msg 0 1 \"(warning message_not_null_terminated)\")");
+  EXPECT_EQ(st.world().mode, PlayMode::KickOff_l);  // executed anyway
+  // Fast mode (the default) hands over text without NULs and warns nobody.
+  Stadium fast(quiet());
+  connect(fast, 1, "(init A (version 19))");
+  EXPECT_EQ(texts(say(fast, 1, "(score)")), std::vector<std::string>{"(score 0 0 0)"});
+}
+
 // ------------------------------------------------------------------ monitors
 
 TEST(Monitor, InitVersions) {

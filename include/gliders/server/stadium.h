@@ -65,6 +65,10 @@ struct StadiumOptions {
   /// Write the logs (also subject to sp.game_logging / sp.text_logging). Off for unit tests
   /// that do not look at files.
   bool write_logs = true;
+  /// Datagrams of known clients end in a NUL; one without gets rcssserver's
+  /// `(warning message_not_null_terminated)` (v8+ clients, monitors v2+) and is executed
+  /// anyway. On in the UDP runner; fast mode hands over text without NULs.
+  bool warn_unterminated = false;
 };
 
 /// What close() wrote.
