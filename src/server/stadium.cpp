@@ -120,6 +120,9 @@ struct QueuedClang {
   std::string msg;  ///< the CLang text, e.g. "(freeform \"hi\")"
 };
 
+/// The address of the offline coach before it connected: its replies are dropped.
+constexpr Endpoint kNowhere = ~Endpoint{0};
+
 struct Stadium::Impl {
   Stadium& s;
   explicit Impl(Stadium& st) : s(st), recv_rng(Rng::derive(st.opts_.seed, "server-receive")) {}
@@ -604,21 +607,29 @@ struct Stadium::Impl {
     log_recv(conns.at(ep), text);
   }
 
+  /// Stadium::udp_recv_from_coach / parseCoachInit for a datagram from an unknown address on
+  /// the offline-coach port.
   void trainer_init(Endpoint ep, std::string_view text) {
-    if (!sp().coach && !sp().coach_w_referee) {
-      // Quirk (§1.7): anything but an init from an unknown address kicks off first.
-      if (!starts_with(text, "(init")) s.kick_off();
-      return send(ep, "(error connected_offline_coach_without_coach_mode)");
-    }
-    if (!starts_with(text, "(init")) {
-      s.kick_off();
-      return send(ep, "(error illegal_command_form)");
-    }
+    if (!sp().coach && !sp().coach_w_referee) return send(ep, "(error connected_offline_coach_without_coach_mode)");
     if (trainer_ep) return send(ep, "(error already_have_offline_coach)");
-    auto doc = sexp::parse(text);
+    const std::string msg(text);
+    char command[128] = {};
+    if (std::sscanf(msg.c_str(), " ( %127[-0-9a-zA-Z.+*/?<>_] ", command) < 1)
+      return send(ep, "(error illegal_command_form)");
+    if (std::string_view(command) != "init") {
+      // Quirk (§1.7): kick-off, then the command is executed by the unconnected offline coach
+      // (its replies reach nobody) and logged.
+      s.kick_off();
+      Conn nobody;
+      nobody.ep = kNowhere;
+      nobody.kind = ClientKind::Trainer;
+      trainer_command(nobody, msg);
+      std::erase_if(s.outgoing_, [](const Datagram& d) { return d.to == kNowhere; });
+      return;
+    }
     double version = 3.0;
-    if (doc && doc->size() == 1)
-      if (auto vv = (*doc)[0].find("version"); vv && vv.size() == 2 && vv[1].as_double()) version = *vv[1].as_double();
+    const int n = std::sscanf(msg.c_str(), " ( init ( version %lf ) ) ", &version);
+    if ((n != 0 && n != 1) || !(version >= 1.0)) return send(ep, "(error illegal_command_form)");
     accept(ep, ClientKind::Trainer, 0, version);
     trainer_ep = ep;
     send(ep, "(init ok)");

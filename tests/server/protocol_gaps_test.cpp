@@ -464,6 +464,28 @@ TEST(Trainer, MoveForms) {
   EXPECT_DOUBLE_EQ(st.world().player(0).vel.x, 0.5);
 }
 
+TEST(Trainer, UnknownAddressOnTheCoachPort) {
+  // Without coach mode: only the error, nothing is executed.
+  Stadium off(quiet());
+  connect(off, 1, "(init A (version 19))");
+  EXPECT_EQ(connect(off, 6, "(start)", ServerPort::Trainer),
+            std::vector<std::string>{"(error connected_offline_coach_without_coach_mode)"});
+  EXPECT_EQ(off.world().mode, PlayMode::BeforeKickOff);
+  // Coach mode: a command before any init kicks off and is executed without a reply.
+  StadiumOptions o = quiet();
+  o.sp.coach = true;
+  Stadium st(o);
+  connect(st, 1, "(init A (version 19))");
+  EXPECT_TRUE(connect(st, 6, "(move (ball) 5 -5)", ServerPort::Trainer).empty());
+  EXPECT_EQ(st.world().mode, PlayMode::KickOff_l);
+  EXPECT_DOUBLE_EQ(st.world().ball.pos.x, 5.0);
+  EXPECT_EQ(connect(st, 6, "()", ServerPort::Trainer), std::vector<std::string>{"(error illegal_command_form)"});
+  EXPECT_EQ(connect(st, 6, "(init (version 0.5))", ServerPort::Trainer), std::vector<std::string>{"(error illegal_command_form)"});
+  EXPECT_EQ(connect(st, 6, "(init)", ServerPort::Trainer).at(0), "(init ok)");
+  EXPECT_EQ(connect(st, 7, "(move (ball) 1 1)", ServerPort::Trainer),
+            std::vector<std::string>{"(error already_have_offline_coach)"});
+}
+
 TEST(Monitor, CoachModeCommands) {
   StadiumOptions o = quiet();
   o.sp.coach = true;
