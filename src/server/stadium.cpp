@@ -9,6 +9,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <deque>
 #include <filesystem>
 #include <map>
@@ -489,7 +490,7 @@ struct Stadium::Impl {
     else return send(ep, "(error no_more_team)");
     // The side keeps the name even if this player is refused below (setName comes first).
     W.teams[static_cast<std::size_t>(side)].name = team;
-    const int protocol = sim::protocol_of(version);
+    const int protocol = version >= 1.0 && version < 100.0 ? sim::protocol_of(version) : 0;  // (int) of any double
     if (!sim::sensors_support_player_protocol(protocol))
       return send(ep, "(error no_more_player_or_goalie_or_illegal_client_version)");
     const sim::Side sd = side == 0 ? sim::kLeft : sim::kRight;
@@ -569,33 +570,43 @@ struct Stadium::Impl {
     return true;
   }
 
+  /// Stadium::parseOnlineCoachInit: `(init TEAM [COACH] [(version V)])`, scanned as the server
+  /// scans it (team up to 15 characters, coach name up to 127, anything else after the name
+  /// but a version is ignored; a version below 5 is refused before the team is looked up).
   void coach_init(Endpoint ep, std::string_view text) {
-    auto doc = sexp::parse(text);
-    if (!doc || doc->size() != 1 || (*doc)[0].head() != "init") return send(ep, "(error illegal_command_form)");
-    const sexp::View v = (*doc)[0];
-    if (v.size() < 2 || !v[1].is_atom()) return send(ep, "(error illegal_command_form)");
-    const std::string team(v[1].text());
-    std::string name;
-    double version = 5.0;
-    for (std::size_t i = 2; i < v.size(); ++i) {
-      const sexp::View o = v[i];
-      if (o.is_atom() && i == 2) {
-        name = std::string(o.text());
-        if (name.size() > 15 || !std::all_of(name.begin(), name.end(), valid_team_char))
-          return send(ep, "(error illegal_coachname_or_too_long_coachname)");
-      } else if (o.head() == "version" && o.size() == 2 && o[1].as_double()) {
-        version = *o[1].as_double();
-      } else {
-        return send(ep, "(error illegal_command_form)");
-      }
+    const std::string msg(text);
+    if (msg.compare(0, 5, "(init") != 0) return send(ep, "(error illegal_command_form)");
+    char team_buf[16] = {};
+    int n = 0;
+    if (std::sscanf(msg.c_str(), " ( init %15[+-_a-zA-Z0-9] %n ", team_buf, &n) != 1 || n == 0)
+      return send(ep, "(error illegal_command_form)");
+    const char* m = msg.c_str() + n;
+    auto space = [](char ch) { return std::isspace(static_cast<unsigned char>(ch)) != 0; };
+    while (*m != '\0' && space(*m)) ++m;
+    char coach_buf[128] = {};
+    if (*m != '(') {
+      int k = 0;
+      if (std::sscanf(m, " %127[+-_a-zA-Z0-9] %n ", coach_buf, &k) != 1) return send(ep, "(error illegal_command_form)");
+      m += k;
+      if (*m != '(' && *m != ')' && !space(*m)) return send(ep, "(error illegal_coachname_or_too_long_coachname)");
     }
+    while (*m != '\0' && *m != '(') ++m;
+    double version = 5.0;
+    if (std::strncmp(m, "(version", 8) == 0) {
+      int k = 0;
+      if (std::sscanf(m, " ( version %lf ) %n ", &version, &k) != 1 || k == 0) return send(ep, "(error illegal_command_form)");
+      m += k;
+      if ((*m != '(' && *m != ')' && !space(*m)) || !(version >= 5.0)) return send(ep, "(error illegal_client_version)");
+    }
+    const std::string team(team_buf);
+    const std::string name(coach_buf);
     sim::World& W = w();
     int side = -1;
     for (int t = 0; t < 2; ++t)
       if (!W.teams[static_cast<std::size_t>(t)].name.empty() && W.teams[static_cast<std::size_t>(t)].name == team) side = t;
     if (side < 0) return send(ep, "(error no_such_team)");
     if (coach_ep[static_cast<std::size_t>(side)]) return send(ep, "(error already_have_coach)");
-    if (version < 5 || sim::protocol_of(version) > 19) return send(ep, "(error illegal_client_version)");
+    if (!(version < 20.0)) return send(ep, "(error illegal_client_version)");  // no serializer
     accept(ep, ClientKind::OnlineCoach, side, version);
     coach_ep[static_cast<std::size_t>(side)] = ep;
     coach_name[static_cast<std::size_t>(side)] = name;
@@ -603,7 +614,7 @@ struct Stadium::Impl {
     cs.connected = true;
     cs.version = version;
     cs.eye_on = false;
-    for (auto& m : sim::online_coach_init_replies(W, side)) send(ep, std::move(m));
+    for (auto& reply : sim::online_coach_init_replies(W, side)) send(ep, std::move(reply));
     log_recv(conns.at(ep), text);
   }
 

@@ -303,6 +303,33 @@ TEST(TeamInit, ThirdTeamAndFixedNames) {
   EXPECT_EQ(connect(fx, 1, "(init Real (version 19))").at(0), "(init l 1 before_kick_off)");
 }
 
+TEST(CoachInit, ScannedAsTheServerDoes) {
+  Stadium st(quiet());
+  connect(st, 1, "(init A (version 19))");
+  connect(st, 2, "(init B (version 19))");
+  EXPECT_EQ(connect(st, 3, "(hello A)", ServerPort::OnlineCoach), std::vector<std::string>{"(error illegal_command_form)"});
+  EXPECT_EQ(connect(st, 3, "(init $A)", ServerPort::OnlineCoach), std::vector<std::string>{"(error illegal_command_form)"});
+  EXPECT_EQ(connect(st, 3, "(init A Coa$h (version 19))", ServerPort::OnlineCoach),
+            std::vector<std::string>{"(error illegal_coachname_or_too_long_coachname)"});
+  // The version is checked before the team is looked up.
+  EXPECT_EQ(connect(st, 3, "(init Nobody (version 4))", ServerPort::OnlineCoach),
+            std::vector<std::string>{"(error illegal_client_version)"});
+  EXPECT_EQ(connect(st, 3, "(init Nobody (version 19))", ServerPort::OnlineCoach), std::vector<std::string>{"(error no_such_team)"});
+  EXPECT_EQ(connect(st, 3, "(init A (version 20))", ServerPort::OnlineCoach),
+            std::vector<std::string>{"(error illegal_client_version)"});
+  // A bare "(init B)": the coach-name scan meets ')' and fails.
+  EXPECT_EQ(connect(st, 3, "(init B)", ServerPort::OnlineCoach), std::vector<std::string>{"(error illegal_command_form)"});
+  // Coach names longer than 15 characters are fine (up to 127). Only an option right after
+  // the name is looked at: here it is not (version ...), so the default version 5 holds.
+  auto r = connect(st, 3, "(init A ACoachNameOfTwentyFive (other) (version 19))", ServerPort::OnlineCoach);
+  ASSERT_FALSE(r.empty());
+  EXPECT_EQ(r[0], "(init ok)");  // protocol 5: no side in the reply
+  r = connect(st, 4, "(init B (version 18))", ServerPort::OnlineCoach);
+  ASSERT_FALSE(r.empty());
+  EXPECT_EQ(r[0], "(init r ok)");
+  EXPECT_EQ(connect(st, 5, "(init A (version 1e300))"), std::vector<std::string>{"(error no_more_player_or_goalie_or_illegal_client_version)"});
+}
+
 // ------------------------------------------------------------------ change_player_type
 
 struct CoachGame {
