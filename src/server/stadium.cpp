@@ -388,17 +388,21 @@ struct Stadium::Impl {
   // ---------------------------------------------------------------- outbox
   void handle(sim::Outbox& out) {
     sim::World& W = w();
+    std::size_t next_compression = 0;
     for (auto& [i, t] : out.to_player) {
       // Player::clang: after its ok the player's own online coach (v8+) is told the range.
       const bool clang_ok = starts_with(t, "(ok clang (ver ");
+      // Player::compression: its ok goes out at the old level, every later message (even a
+      // reply to the rest of the same datagram) at the new one; negative = off.
+      const bool compression_ok = starts_with(t, "(ok compression ");
       send_player(i, std::move(t));
       if (clang_ok) tell_coach_clang(i);
+      if (compression_ok && next_compression < out.compression.size()) {
+        const auto [who, level] = out.compression[next_compression++];
+        if (const auto& ep = player_ep[static_cast<std::size_t>(who)])
+          if (auto it = conns.find(*ep); it != conns.end()) it->second.comp_level = level < 0 ? -1 : level;
+      }
     }
-    // Player::compression: the (ok compression N) above goes out plain, everything after it
-    // at the new level (a negative level switches it off).
-    for (const auto& [i, level] : out.compression)
-      if (const auto& ep = player_ep[static_cast<std::size_t>(i)])
-        if (auto it = conns.find(*ep); it != conns.end()) it->second.comp_level = level < 0 ? -1 : level;
     for (auto& [side, t] : out.to_coach) send_coach(side, std::move(t));
     for (const auto& r : out.referee) {
       rcl_line(r.time, r.stoppage_time, "(referee " + r.text + ")");

@@ -108,6 +108,12 @@ TEST(Compression, PlayerRepliesPlainThenCompressesBothWays) {
   r = say(st, 1, "(score)");
   ASSERT_EQ(r.size(), 1u);
   EXPECT_EQ(r[0].compression, -1);
+  // In one datagram: the ok plain, the reply to the next command already compressed.
+  r = say(st, 1, "(compression 4)(score)");
+  ASSERT_EQ(r.size(), 2u);
+  EXPECT_EQ(r[0].compression, -1);
+  EXPECT_EQ(r[1].text, "(score 0 0 0)");
+  EXPECT_EQ(r[1].compression, 4);
   // Other clients never change.
   connect(st, 2, "(init A (version 19))");
   r = say(st, 2, "(score)");
