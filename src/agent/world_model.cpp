@@ -62,6 +62,11 @@ const std::map<std::string, Vec2, std::less<>>& landmark_table() {
 
 double sign_of(Side s) { return s == Side::Right ? -1.0 : 1.0; }
 
+// Where the referee puts the ball for a goal kick (spec, restart placements: 5.5 m from the
+// goal line, half the goal area width to the side).
+constexpr double kGoalKickSpotX = 52.5 - 5.5;
+constexpr double kGoalKickSpotY = 9.16;
+
 // Relative velocity of a seen object from its distance/direction change (spec 8.3.6), in the
 // observer's head frame.
 Vec2 relative_velocity(double dist, double dir, double dchg, double dirchg) {
@@ -210,6 +215,16 @@ void WorldModel::set_play_mode(std::string_view mode_name) {
     ball_.vel = {};
     ball_.pos_count = ball_.vel_count = 0;
     ball_.pos_error = 0.0;
+  }
+  if (m.type == PlayModeType::GoalKick) {
+    // the referee puts the ball still on the goal-kick spot of the side it went out on; the
+    // ball is not frozen in goal_kick (it rolls after the kick), so the estimate must not keep
+    // the speed it went out with
+    const double x = m.side == Team::Ours ? -(kGoalKickSpotX) : kGoalKickSpotX;
+    ball_.pos = {x, ball_.pos.y > 0.0 ? kGoalKickSpotY : -kGoalKickSpotY};
+    ball_.vel = {};
+    ball_.pos_count = ball_.vel_count = 0;
+    ball_.pos_error = 0.5;
   }
   mode_ = std::move(m);
 }

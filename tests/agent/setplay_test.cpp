@@ -6,6 +6,7 @@
 
 #include "gliders/agent/decision.h"
 #include "gliders/agent/setplay.h"
+#include "gliders/agent/world_model.h"
 #include "skills_test_support.h"
 
 namespace gliders::agent {
@@ -237,6 +238,36 @@ TEST(SetPlay, KickOffTakerComesFromTheFormation) {
     SetPlayState st;
     st.formations = &f;
     EXPECT_EQ(set_play_taker(s, st), expected) << "self " << self;
+  }
+}
+
+Hear referee(const std::string& mode) {
+  Hear h;
+  h.sender = HearSender::Referee;
+  h.message = mode;
+  return h;
+}
+
+TEST(SetPlayWorldModel, RefereePlacesTheBall) {
+  // the estimate of a ball that went out keeps its old place and speed; the referee's
+  // placement is known: goal kicks on their spot (the ball rolls in goal_kick, it is not
+  // frozen), kick-offs on the centre spot
+  for (const Side side : {Side::Left, Side::Right}) {
+    WorldModel w;
+    w.set_identity(side, 5, false, "t");
+    w.update_hear(referee("play_on"));
+    w.update_hear(referee(side == Side::Left ? "goal_kick_l" : "goal_kick_r"));  // ours
+    EXPECT_EQ(w.game_mode().type, PlayModeType::GoalKick);
+    EXPECT_NEAR(w.ball().pos.x, -47.0, 1e-9);
+    EXPECT_NEAR(std::fabs(w.ball().pos.y), 9.16, 1e-9);
+    EXPECT_EQ(w.ball().vel.r(), 0.0);
+    w.update_hear(referee(side == Side::Left ? "goal_kick_r" : "goal_kick_l"));  // theirs
+    EXPECT_NEAR(w.ball().pos.x, 47.0, 1e-9);
+    w.update_hear(referee(side == Side::Left ? "goal_l_1" : "goal_r_1"));
+    w.update_hear(referee(side == Side::Left ? "kick_off_r" : "kick_off_l"));
+    EXPECT_EQ(w.game_mode().type, PlayModeType::KickOff);
+    EXPECT_EQ(w.ball().pos.r(), 0.0);
+    EXPECT_EQ(w.ball().pos_count, 0);
   }
 }
 
