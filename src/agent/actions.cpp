@@ -298,8 +298,9 @@ void ActionContext::add_shots(const ChainState& from, std::vector<ActionCandidat
     if (!steps) continue;
     ++checks_;
     const Vec2 vel = (target - from.ball).with_length(speed);
-    const int margin = path_margin(s, from.ball, vel, *steps, true, cfg_.min_shot_margin, kMarginCap);
-    if (margin < cfg_.min_shot_margin) continue;
+    const int need = cfg_.min_shot_margin - (target.x > cfg_.contested_from_x ? 1 : 0);
+    const int margin = path_margin(s, from.ball, vel, *steps, true, need, kMarginCap);
+    if (margin < need) continue;
     const double score = std::min(margin, 10) + 0.3 * std::fabs(goalie_y - y);
     if (best && score <= best_score) continue;
     best_score = score;

@@ -45,7 +45,7 @@ std::optional<BaseConfig> team_config(std::string_view name) {
       cfg.positioning = t.positioning;
       if (t.holder == HolderEvaluation::Tactics) {
         // The tactics evaluator takes contested (margin 0) actions aimed at the goal in their
-        // third (EvalConfig::attack_risk_x) and rejects the others itself (accepts()): the
+        // half (EvalConfig::attack_risk_x) and rejects the others itself (accepts()): the
         // generator must offer contested candidates there. Tropism keeps the safe-only floor.
         cfg.search.gen.contested_from_x = cfg.search.eval.attack_risk_x;
       }

@@ -117,16 +117,17 @@ TEST(Tactics, AFreeReceiverRatesBetter) {
   EXPECT_NEAR(e.rate(crowded, st, 1) - e.rate(free, st, 1), EvalConfig{}.result_openness_weight * (4.5 - 0.5), 1e-9);
 }
 
-TEST(Tactics, AcceptsAContestedActionOnlyWhenItAimsAtTheGoalInTheirThird) {
+TEST(Tactics, AcceptsAContestedActionOnlyWhenItAimsAtTheGoalInTheirHalf) {
   TacticsEvaluator tactics;
   TropismEvaluator tropism;
   tactics.prepare(midfield_scene());
   tropism.prepare(midfield_scene());
   const EvalConfig cfg;
-  const auto contested_attack = result_at({cfg.attack_risk_x + 8.0, 0}, ActionKind::ThroughPass, 0);
+  ASSERT_LT(cfg.attack_risk_x, 40.0);
+  const auto contested_attack = result_at({40, 0}, ActionKind::ThroughPass, 0);
   const auto contested_midfield = result_at({5, 4}, ActionKind::Pass, 0);
   const auto safe_midfield = result_at({5, 4}, ActionKind::Pass, cfg.min_margin);
-  const auto lost = result_at({cfg.attack_risk_x + 8.0, 0}, ActionKind::ThroughPass, -1);
+  const auto lost = result_at({40, 0}, ActionKind::ThroughPass, -1);
   EXPECT_EQ(tactics.state_for(contested_attack).tactic, Tactic::Goal);
   EXPECT_TRUE(tactics.accepts(contested_attack, tactics.state_for(contested_attack)));
   EXPECT_FALSE(tactics.accepts(contested_midfield, tactics.state_for(contested_midfield)));

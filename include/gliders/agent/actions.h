@@ -69,9 +69,9 @@ struct ActionCandidate {
 struct ActionGenConfig {
   int min_pass_margin = 1;        ///< opponents must lag at least this many steps
   int min_dribble_margin = 1;
-  /// Candidates whose target lies beyond this x need one step less (a contested ball in their
-  /// third); the evaluator decides which of those it accepts (Evaluator::accepts). A huge
-  /// value (the default) = never.
+  /// Passes, dribbles and shots whose target lies beyond this x need one step less margin (a
+  /// contested ball in their half); the evaluator decides which of those it accepts
+  /// (Evaluator::accepts). A huge value (the default) = never.
   double contested_from_x = 1e9;
   int min_shot_margin = 1;
   double max_pass_dist = 38.0;

@@ -12,7 +12,7 @@
 //                     that states of different tactics compare: the goal state has value 0),
 //                     minus the openness of the result itself (a free receiver). The risk it
 //                     accepts depends on the state too: an action aimed at the goal in their
-//                     third may be contested (margin 0), any other must be safe (accepts()).
+//                     half may be contested (margin 0), any other must be safe (accepts()).
 //
 // Both add the same shared terms (shared_terms()): a large bonus for a chain that ends in a
 // scoring shot, a bonus for safety (the chain's smallest opponent margin), a cost per action
@@ -43,7 +43,7 @@ struct EvalConfig {
   /// A Goal-tactic result beyond this x may have margin 0 (the opponent arrives with the ball)
   /// instead of the usual 1: the goal is worth that risk. 0 = never. The generator must offer
   /// such candidates (ActionGenConfig::contested_from_x), see team.cpp.
-  double attack_risk_x = 30.0;
+  double attack_risk_x = 15.0;
   int min_margin = 1;                  ///< the margin every other accepted action keeps
 };
 
