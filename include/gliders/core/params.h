@@ -64,8 +64,8 @@
   X(effort_min, D, 0.6, 7, "minimum effort (default type)") \
   X(extra_half_time, I, 100, 13, "seconds per extra half") \
   X(extra_stamina, D, 50.0, 12, "default type extra stamina") \
-  X(fixed_teamname_l, S, "", 16, "only this team may connect on the left") \
-  X(fixed_teamname_r, S, "", 16, "only this team may connect on the right") \
+  X(fixed_teamname_l, S, "", 16, "name the left team is shown under (a team asking for this name is refused)") \
+  X(fixed_teamname_r, S, "", 16, "name the right team is shown under (a team asking for this name is refused)") \
   X(focus_dist_noise_rate, D, 0.0125, 19, "Gaussian see, focus term") \
   X(forbid_kick_off_offside, B, true, 7, "keep players in own half at kick-off") \
   X(foul_cycles, I, 5, 14, "freeze after intentional foul") \
