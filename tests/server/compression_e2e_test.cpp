@@ -15,6 +15,7 @@
 
 #include "gliders/server/compression.h"
 #include "gliders/server/udp.h"
+#include "udp_test_support.h"
 
 namespace gliders::server {
 namespace {
@@ -53,16 +54,8 @@ struct Peer {
 bool plain(const std::string& d) { return !d.empty() && d.back() == '\0' && d.front() == '('; }
 
 TEST(CompressionE2E, PlayerSwitchesOnAndOff) {
-  UdpServerConfig cfg;
-  cfg.address = "127.0.0.1";
-  ServerParams& sp = cfg.stadium.sp;
-  sp.port = 0;
-  sp.coach_port = 0;
-  sp.olcoach_port = 0;
-  sp.synch_mode = false;
-  sp.auto_mode = false;
+  UdpServerConfig cfg = testing::loopback_server_config(false, 3);
   cfg.stadium.write_logs = false;
-  cfg.stadium.seed = 3;
   UdpServer srv(cfg);
   ASSERT_TRUE(srv.bind());
   std::thread server_thread([&] { (void)srv.run(); });

@@ -16,6 +16,7 @@
 #include "gliders/log/rcl.h"
 #include "gliders/server/udp.h"
 #include "scripted_clients.h"
+#include "udp_test_support.h"
 
 namespace gliders::server {
 namespace {
@@ -36,14 +37,8 @@ TEST(UdpE2E, SynchMatchToTimeOver) {
   fs::remove_all(dir);
   fs::create_directories(dir);
 
-  UdpServerConfig cfg;
-  cfg.address = "127.0.0.1";
+  UdpServerConfig cfg = testing::loopback_server_config(true, 9);
   ServerParams& sp = cfg.stadium.sp;
-  sp.port = 0;
-  sp.coach_port = 0;
-  sp.olcoach_port = 0;
-  sp.synch_mode = true;
-  sp.auto_mode = true;
   sp.half_time = 3;  // 30 cycles per half
   sp.nr_extra_halfs = 0;
   sp.penalty_shoot_outs = false;
@@ -52,7 +47,6 @@ TEST(UdpE2E, SynchMatchToTimeOver) {
   sp.game_over_wait = 3;
   sp.game_log_dir = dir.string();
   sp.text_log_dir = dir.string();
-  cfg.stadium.seed = 9;
   cfg.think_timeout_ms = 2000;
   UdpServer srv(cfg);
   ASSERT_TRUE(srv.bind());
