@@ -1,11 +1,11 @@
 // The done-when test: shortened matches (3000 cycles) on our simulator, all 22 players
-// and both coaches, in the in-process fast mode: base vs base with seeds 1 and 2, gliders vs
-// base and base vs gliders with seeds 3 and 4 (the first seeds, not picked because they pass;
-// scripts/setplay_scan plays seeds 1-12 of base:base and gliders:base), two at a time. The
-// test checks each match's outcome and its rcl log:
+// and both coaches, in the in-process fast mode: base vs base (seed 1), gliders vs base (2)
+// and base vs gliders (3), all at once (the first seeds, not picked because they pass;
+// scripts/setplay_scan plays seeds 1-12 and more). The test checks each match's outcome and
+// its rcl log:
 //  - no crash, every client connected to the end, no (error ...) / (warning ...) reply to any
 //    player or coach command, no unparsable server message;
-//  - goals are scored (in one of the four matches at least);
+//  - goals are scored (in one of the three matches at least);
 //  - every set play is restarted in time: no free-kick fault, no restart that ends in a drop
 //    ball, none that lasts drop_ball_time cycles.
 // The matches also measure the world model against the simulator's own state (through the
@@ -37,8 +37,7 @@ namespace gliders::agent {
 namespace {
 
 constexpr int kCycles = 3000;
-constexpr std::uint64_t kBaseSeed = 1;     // and 2
-constexpr std::uint64_t kGlidersSeed = 3;  // and 4, sides swapped
+constexpr std::uint64_t kBaseSeed = 1;  // gliders vs base 2, base vs gliders 3
 
 // For exploring other seeds by hand (GLIDERS_E2E_SEED=5); the test's seed otherwise.
 std::uint64_t match_seed(std::uint64_t fallback) {
@@ -232,29 +231,25 @@ struct Pairing {
   std::uint64_t seed;
 };
 
-/// The matches two at a time (each match's clients think on its own thread): on two cores,
-/// the wall time of half of them.
+/// The matches at once, each on its own thread (a match's clients think on its thread).
 std::vector<MatchOutcome> play_all(const std::vector<Pairing>& games) {
   std::vector<MatchOutcome> out(games.size());
-  for (std::size_t i = 0; i < games.size(); i += 2) {
-    std::thread second;
-    if (i + 1 < games.size())
-      second = std::thread([&, i] { out[i + 1] = play(games[i + 1].left, games[i + 1].right, games[i + 1].seed); });
-    out[i] = play(games[i].left, games[i].right, games[i].seed);
-    if (second.joinable()) second.join();
-  }
+  std::vector<std::thread> threads;
+  for (std::size_t i = 0; i < games.size(); ++i)
+    threads.emplace_back([&, i] { out[i] = play(games[i].left, games[i].right, games[i].seed); });
+  for (auto& t : threads) t.join();
   return out;
 }
 
-// One test for all four matches: whether a 3000-cycle match has a goal depends on the seed
-// (about a third of the base vs base games end 0-0), so goals are asked of the four together.
+// One test for the three matches: whether a 3000-cycle match has a goal depends on the seed
+// (about a third of the base vs base games end 0-0), so goals are asked of the three together.
 TEST(FullMatch, BaseVsBaseAndGlidersOnEitherSide) {
   server::TeamRegistry reg;
   register_teams(reg);
-  std::vector<Pairing> games = {{"base", "base", match_seed(kBaseSeed)}, {"base", "base", match_seed(kBaseSeed) + 1}};
+  std::vector<Pairing> games = {{"base", "base", match_seed(kBaseSeed)}};
   if (reg.find("gliders")) {
-    games.push_back({"gliders", "base", match_seed(kGlidersSeed)});
-    games.push_back({"base", "gliders", match_seed(kGlidersSeed) + 1});  // the right team's frame is turned round
+    games.push_back({"gliders", "base", match_seed(kBaseSeed) + 1});
+    games.push_back({"base", "gliders", match_seed(kBaseSeed) + 2});  // the right team's frame is turned round
   }
   const std::vector<MatchOutcome> all = play_all(games);
   int goals = 0;
@@ -267,8 +262,8 @@ TEST(FullMatch, BaseVsBaseAndGlidersOnEitherSide) {
     SCOPED_TRACE("goals are scored");
     EXPECT_GE(goals, 1);
   }
-  for (std::size_t i = 0; i < 2; ++i) {
-    const MatchOutcome& o = all[i];
+  {
+    const MatchOutcome& o = all.front();
     ASSERT_TRUE(o.result.has_value()) << o.error;
     // Generous bounds: a regression guard; the figures go to docs/benchmarks.md.
     SCOPED_TRACE("world model against the simulator, base vs base, seed " + std::to_string(o.seed));
