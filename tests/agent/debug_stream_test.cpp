@@ -33,8 +33,8 @@ DecisionTrace sample_trace() {
   t.cycle = 120;
   t.unum = 7;
   t.role = "holder";
-  t.chosen = {"pass", {20.5, -3.25}, {Tactic::OpenSpace, {22.0, -4.0}, 0.75}, 1.5, 9, 2};
-  t.top = {t.chosen, {"dribble", {12.0, 1.0}, {Tactic::Goal, {52.5, 0.0}, 0.0}, 3.25, 0, 1}};
+  t.chosen = {"pass", {20.5, -3.25}, {Tactic::OpenSpace, {22.0, -4.0}, 0.75}, 1.5, 9, 2, ""};
+  t.top = {t.chosen, {"dribble", {12.0, 1.0}, {Tactic::Goal, {52.5, 0.0}, 0.0}, 3.25, 0, 1, ""}};
   t.states = {{Tactic::OpenSpace, {22.0, -4.0}, 0.75}, {Tactic::Goal, {52.5, 0.0}, 0.0}};
   t.nodes = 321;
   t.think_us = 812.5;
@@ -133,8 +133,8 @@ class TracingBrain : public Brain {
     trace_.unum = world.self().unum;
     trace_.role = world.self().unum == 10 ? "holder" : "position";
     const Vec2 me = world.self().pos;
-    trace_.chosen = {"home", me + Vec2{5.0, 1.0}, {Tactic::Home, me + Vec2{5.0, 0.0}, 0.5}, 1.0, 0, 1};
-    trace_.top = {trace_.chosen, {"mark", me + Vec2{-2.0, 3.0}, {Tactic::Mark, me, 0.0}, 4.0, 0, 1}};
+    trace_.chosen = {"home", me + Vec2{5.0, 1.0}, {Tactic::Home, me + Vec2{5.0, 0.0}, 0.5}, 1.0, 0, 1, ""};
+    trace_.top = {trace_.chosen, {"mark", me + Vec2{-2.0, 3.0}, {Tactic::Mark, me, 0.0}, 4.0, 0, 1, ""}};
     trace_.states = {trace_.chosen.state, {Tactic::Goal, {52.5, 0.0}, 0.0}};
     trace_.nodes = 2;
   }
