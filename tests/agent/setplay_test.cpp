@@ -160,6 +160,13 @@ TEST(SetPlay, FinisherOnlyForABallThatStaysInTheArea) {
   EXPECT_FALSE(goal_kick_needs_finisher(s, 20));
 }
 
+/// The taker next to the ball kicks within 40 decisions.
+bool takes_the_kick(BaseBrain& b, const Scene& s) {
+  for (int i = 0; i < 40; ++i)
+    if (b.decide(s).body == BodyCommand::Kick) return true;
+  return false;
+}
+
 TEST(SetPlay, MissedSetPlayKickDoesNotLockTheTaker) {
   // the kick went out but the mode stayed kick_in (the ball was not kickable for the server):
   // the taker walks to the ball again and must still be allowed to kick it
@@ -167,9 +174,7 @@ TEST(SetPlay, MissedSetPlayKickDoesNotLockTheTaker) {
   s.teammates.push_back(player(Team::Ours, 9, {25, 22}));
   s.self.pos = s.ball.pos + Vec2{-0.5, 0.0};
   BaseBrain b;
-  bool kicked = false;
-  for (int i = 0; i < 40 && !kicked; ++i) kicked = b.decide(s).body == BodyCommand::Kick;
-  ASSERT_TRUE(kicked);
+  ASSERT_TRUE(takes_the_kick(b, s));
   s.ball.pos = s.self.pos + Vec2{3.0, 0.0};  // the ball is out of reach: walk there
   int kicks_after = 0;
   for (int i = 0; i < 40; ++i) {
@@ -188,9 +193,7 @@ TEST(SetPlay, LockedTakerKeepsClearOfTheBall) {
   s.teammates.push_back(player(Team::Ours, 9, {25, 22}));
   s.self.pos = s.ball.pos + Vec2{-0.5, 0.0};
   BaseBrain b;
-  bool kicked = false;
-  for (int i = 0; i < 40 && !kicked; ++i) kicked = b.decide(s).body == BodyCommand::Kick;
-  ASSERT_TRUE(kicked);
+  ASSERT_TRUE(takes_the_kick(b, s));
   s.mode.type = PlayModeType::PlayOn;
   s.mode.side = Team::Neutral;
   s.mode.raw = "play_on";
