@@ -27,6 +27,13 @@ StadiumOptions quiet() {
   return o;
 }
 
+/// quiet() with the server's coach mode (the trainer and coach-mode monitors may kick off).
+StadiumOptions coach_mode() {
+  StadiumOptions o = quiet();
+  o.sp.coach = true;
+  return o;
+}
+
 std::vector<Datagram> to(const std::vector<Datagram>& d, Endpoint ep) {
   std::vector<Datagram> out;
   for (const auto& x : d)
@@ -122,9 +129,7 @@ TEST(Compression, PlayerRepliesPlainThenCompressesBothWays) {
 }
 
 TEST(Compression, CoachesAndMonitors) {
-  StadiumOptions o = quiet();
-  o.sp.coach = true;
-  Stadium st(o);
+  Stadium st(coach_mode());
   connect(st, 1, "(init A (version 19))");
   connect(st, 5, "(init A (version 19))", ServerPort::OnlineCoach);
   EXPECT_EQ(texts(say(st, 5, "(compression 10)", ServerPort::OnlineCoach)),
@@ -441,9 +446,7 @@ TEST(ChangePlayerType, GoalieNoticeReachesPlayersAndMonitors) {
 }
 
 TEST(ChangePlayerType, TrainerBroadcastsFirstAndCountsAfterKickOff) {
-  StadiumOptions o = quiet();
-  o.sp.coach = true;
-  Stadium st(o);
+  Stadium st(coach_mode());
   connect(st, 1, "(init A (version 19))");
   connect(st, 6, "(init (version 19))", ServerPort::Trainer);
   auto d = say(st, 6, "(change_player_type A 1 4)", ServerPort::Trainer);
@@ -480,9 +483,7 @@ TEST(OnlineCoach, TeamGraphic) {
 }
 
 TEST(Trainer, MoveForms) {
-  StadiumOptions o = quiet();
-  o.sp.coach = true;
-  Stadium st(o);
+  Stadium st(coach_mode());
   connect(st, 1, "(init A (version 19))");
   connect(st, 6, "(init (version 19))", ServerPort::Trainer);
   auto cmd = [&](const std::string& t) { return texts(say(st, 6, t, ServerPort::Trainer)); };
@@ -505,9 +506,7 @@ TEST(Trainer, UnknownAddressOnTheCoachPort) {
             std::vector<std::string>{"(error connected_offline_coach_without_coach_mode)"});
   EXPECT_EQ(off.world().mode, PlayMode::BeforeKickOff);
   // Coach mode: a command before any init kicks off and is executed without a reply.
-  StadiumOptions o = quiet();
-  o.sp.coach = true;
-  Stadium st(o);
+  Stadium st(coach_mode());
   connect(st, 1, "(init A (version 19))");
   EXPECT_TRUE(connect(st, 6, "(move (ball) 5 -5)", ServerPort::Trainer).empty());
   EXPECT_EQ(st.world().mode, PlayMode::KickOff_l);
@@ -520,9 +519,7 @@ TEST(Trainer, UnknownAddressOnTheCoachPort) {
 }
 
 TEST(Monitor, CoachModeCommands) {
-  StadiumOptions o = quiet();
-  o.sp.coach = true;
-  Stadium st(o);
+  Stadium st(coach_mode());
   connect(st, 1, "(init A (version 19))");
   connect(st, 9, "(dispinit version 5)");
   auto cmd = [&](const std::string& t) { return texts(say(st, 9, t)); };
