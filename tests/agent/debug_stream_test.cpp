@@ -1,14 +1,13 @@
 // The decision debug stream: trace -> JSON line -> record, the field frame of the right team,
 // malformed lines, the files of a fast-mode match and their way into a replay.
 #include "gliders/agent/debug_stream.h"
+#include "gliders/log/rcg_writer.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <sstream>
 
 #include "gliders/agent/player_agent.h"
 #include "gliders/log/decision_log.h"
@@ -20,13 +19,6 @@ namespace gliders::agent {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 DecisionTrace sample_trace() {
   DecisionTrace t;
@@ -193,7 +185,8 @@ MatchOutput play(const fs::path& dir, int threads) {
   EXPECT_TRUE(moved) << moved.error().to_string();
   if (!moved) return out;
   EXPECT_EQ(*moved, log::decision_logs_next_to(r->logs.rcg));
-  for (const auto& f : fs::directory_iterator(*moved)) out.files[f.path().filename().string()] = slurp(f.path());
+  for (const auto& f : fs::directory_iterator(*moved))
+    out.files[f.path().filename().string()] = log::read_file(f.path().string()).value();
   return out;
 }
 
@@ -251,7 +244,7 @@ TEST(DebugStream, FastMatchWritesOneDeterministicFilePerPlayer) {
   std::vector<Error> warnings;
   ASSERT_TRUE(log::convert_rcg_to_replay(one.rcg, glr, {}, &warnings));
   EXPECT_TRUE(warnings.empty());
-  auto converted = log::decode_replay(slurp(glr));
+  auto converted = log::decode_replay(log::read_file(glr).value());
   ASSERT_TRUE(converted);
   EXPECT_EQ(converted->decisions.size(), replay.decisions.size());
   fs::remove_all(dir);

@@ -4,24 +4,16 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "gliders/agent/teams.h"
+#include "gliders/log/rcg_writer.h"
 #include "gliders/server/match.h"
 
 namespace gliders::agent {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 TEST(BaseMatchThreads, LogsDoNotDependOnTheThreadCount) {
   // One directory for every run: the directory is part of the logged server_param.
@@ -44,7 +36,7 @@ TEST(BaseMatchThreads, LogsDoNotDependOnTheThreadCount) {
     std::pair<std::string, std::string> bytes;
     if (!r) return bytes;
     EXPECT_EQ(r->cycles, 300);
-    bytes = {slurp(r->logs.rcg), slurp(r->logs.rcl)};
+    bytes = {log::read_file(r->logs.rcg).value(), log::read_file(r->logs.rcl).value()};
     fs::remove(r->logs.rcg);
     fs::remove(r->logs.rcl);
     return bytes;

@@ -1,11 +1,10 @@
 // Fast mode: a whole match with scripted clients, the logs it writes, and determinism.
 #include "gliders/server/match.h"
+#include "gliders/log/rcg_writer.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 
 #include "gliders/log/rcg.h"
@@ -16,13 +15,6 @@ namespace gliders::server {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 fs::path fresh_dir(const std::string& name) {
   const fs::path d = fs::temp_directory_path() / ("gliders_server_test_" + name + "_" + std::to_string(::getpid()));
@@ -101,7 +93,7 @@ TEST(FastMatch, SameSeedSameBytesOtherSeedDiffers) {
     EXPECT_TRUE(r);
     std::pair<std::string, std::string> bytes;
     if (!r) return bytes;
-    bytes = {slurp(r->logs.rcg), slurp(r->logs.rcl)};
+    bytes = {log::read_file(r->logs.rcg).value(), log::read_file(r->logs.rcl).value()};
     fs::remove(r->logs.rcg);
     fs::remove(r->logs.rcl);
     return bytes;

@@ -4,25 +4,17 @@
 #include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <stdexcept>
 #include <string>
 
 #include "gliders/server/match.h"
+#include "gliders/log/rcg_writer.h"
 #include "scripted_clients.h"
 
 namespace gliders::server {
 namespace {
 
 namespace fs = std::filesystem;
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
 
 MatchConfig short_config(const fs::path& dir, int threads) {
   MatchConfig c = MatchConfig::defaults();
@@ -48,7 +40,7 @@ TEST(FastMatchThreads, LogsDoNotDependOnTheThreadCount) {
     EXPECT_TRUE(r) << r.error().to_string();
     std::pair<std::string, std::string> bytes;
     if (!r) return bytes;
-    bytes = {slurp(r->logs.rcg), slurp(r->logs.rcl)};
+    bytes = {log::read_file(r->logs.rcg).value(), log::read_file(r->logs.rcl).value()};
     fs::remove(r->logs.rcg);
     fs::remove(r->logs.rcl);
     return bytes;
