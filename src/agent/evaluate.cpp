@@ -14,15 +14,17 @@ const Vec2 kGoal{kPitchHalfLength, 0.0};
 
 DesirableState goal_state() { return {Tactic::Goal, kGoal, 0.0}; }
 
+/// The distance from p to the nearest of `points`, at most `cap`.
+double nearest_dist(Vec2 p, std::span<const Vec2> points, double cap) {
+  double d = cap;
+  for (Vec2 q : points) d = std::min(d, q.dist(p));
+  return d;
+}
+
 /// dist(nearest opponent) - dist(nearest teammate), as open_space_points rates its points.
 double openness(Vec2 p, std::span<const Vec2> opponents, std::span<const Vec2> teammates) {
-  double opp = 30.0, mate = 0.0;
-  for (Vec2 o : opponents) opp = std::min(opp, o.dist(p));
-  if (!teammates.empty()) {
-    mate = 1e9;
-    for (Vec2 m : teammates) mate = std::min(mate, m.dist(p));
-  }
-  return opp - mate;
+  const double mate = teammates.empty() ? 0.0 : nearest_dist(p, teammates, 1e9);
+  return nearest_dist(p, opponents, 30.0) - mate;
 }
 
 }  // namespace
@@ -51,14 +53,15 @@ double TropismEvaluator::rate(const ActionCandidate& last, const DesirableState&
 TacticsEvaluator::TacticsEvaluator(EvalConfig cfg) : cfg_(cfg) {}
 
 void TacticsEvaluator::prepare(const Scene& root) {
-  std::vector<Vec2> opp, mates;
+  std::vector<Vec2>& opp = opponents_;
+  std::vector<Vec2> mates;
+  opp.clear();
   for (const auto& o : root.opponents)
     if (o.pos_count <= 30) opp.push_back(o.pos);
   mates.push_back(root.self.pos);
   for (const auto& m : root.teammates)
     if (m.pos_count <= 30) mates.push_back(m.pos);
   offside_x_ = root.offside_line_x > 0.0 ? root.offside_line_x : kPitchHalfLength;
-  opponents_ = opp;
   // A state's value: its openness bonus minus its own distance to the goal, so that
   // D(result, state) - value reads as "the way to the goal through that state".
   const auto value_of = [&](Vec2 p, double open) {
@@ -113,11 +116,8 @@ bool TacticsEvaluator::accepts(const ActionCandidate& a, const DesirableState& s
 
 double TacticsEvaluator::rate(const ActionCandidate& last, const DesirableState& state, int depth) const {
   double free_receiver = 0.0;
-  if (!last.result.scored && cfg_.result_openness_weight > 0.0) {
-    double nearest = cfg_.result_openness_cap;
-    for (Vec2 o : opponents_) nearest = std::min(nearest, o.dist(last.result.ball));
-    free_receiver = cfg_.result_openness_weight * nearest;
-  }
+  if (!last.result.scored && cfg_.result_openness_weight > 0.0)
+    free_receiver = cfg_.result_openness_weight * nearest_dist(last.result.ball, opponents_, cfg_.result_openness_cap);
   return state_distance(last.result.ball, state) - state.value - free_receiver + shared_terms(last.result, depth, cfg_);
 }
 
