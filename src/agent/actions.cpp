@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "gliders/agent/intercept.h"
+#include "gliders/agent/kick.h"
 #include "gliders/core/angle.h"
 
 namespace gliders::agent {
@@ -60,6 +61,12 @@ double dist_to_segment(Vec2 p, Vec2 a, Vec2 b) {
 
 }  // namespace
 
+bool ball_under_pressure(const Scene& s, double dist) {
+  for (const auto& o : s.opponents)
+    if (o.pos_count <= 3 && o.pos.dist(s.ball.pos) < dist) return true;
+  return false;
+}
+
 int path_margin(const Scene& s, Vec2 from, Vec2 vel, int max_steps, bool goalie_catch, int need, int cap) {
   // the ball's positions, incrementally (no pow per step), up to leaving the pitch
   constexpr int kMaxPath = 64;
@@ -106,6 +113,12 @@ ActionContext::ActionContext(const Scene& root, ActionGenConfig cfg) : cfg_(cfg)
   root_.teammates.push_back(self_as_teammate(root));
   add_assumed_goalie(root_);
   work_ = root_;
+  pressure_ = ball_under_pressure(root, cfg_.pressure_dist);
+}
+
+double ActionContext::first_speed_cap(const ChainState& from, Vec2 target, double speed) const {
+  if (from.time != 0 || !pressure_) return speed;
+  return std::min(speed, max_one_step_speed(root_, (target - from.ball).th()));
 }
 
 ChainState ActionContext::root_state() const {
@@ -171,7 +184,8 @@ bool ActionContext::try_pass(const ChainState& from, const PlayerObject& m, Vec2
   if (!on_pitch(target, 1.5)) return false;
   const double d = target.dist(from.ball);
   if (d < cfg_.min_pass_dist || d > cfg_.max_pass_dist) return false;
-  const double speed = std::min(cfg_.max_kick_speed, first_speed_for(d, end_speed, s.sp.ball_decay));
+  const double speed =
+      first_speed_cap(from, target, std::min(cfg_.max_kick_speed, first_speed_for(d, end_speed, s.sp.ball_decay)));
   const auto steps = ball_steps_to_travel(speed, d, s.sp.ball_decay);
   if (!steps) return false;
   int receive = *steps;
@@ -246,8 +260,9 @@ void ActionContext::add_dribbles(const ChainState& from, std::vector<ActionCandi
       // ball speed such that it is still moving slowly when we catch up
       n = static_cast<int>(std::ceil(len / run)) + 1;
       speed = len * (1.0 - s.sp.ball_decay) / (1.0 - std::pow(s.sp.ball_decay, n));
+      if (first_speed_cap(from, target, speed) < speed - 0.05) return;  // needs two kicks
     } else {
-      speed = std::min(cfg_.max_kick_speed, first_speed_for(len, 0.5, s.sp.ball_decay));
+      speed = first_speed_cap(from, target, std::min(cfg_.max_kick_speed, first_speed_for(len, 0.5, s.sp.ball_decay)));
       const auto steps = ball_steps_to_travel(speed, len, s.sp.ball_decay);
       if (!steps) return;
       const int r = player_reach_steps(t, s.sp, holder->pos, holder->vel, holder->body, target,
@@ -286,7 +301,7 @@ void ActionContext::add_shots(const ChainState& from, std::vector<ActionCandidat
   const Scene& s = work_;
   if (from.ball.dist(kGoal) > cfg_.shoot_range) return;
   const double half_goal = s.sp.goal_width / 2.0 - 0.6;
-  const double speed = std::min(s.sp.ball_speed_max, cfg_.max_kick_speed);
+  const double max_speed = std::min(s.sp.ball_speed_max, cfg_.max_kick_speed);
   double goalie_y = 0.0;
   for (const auto& o : s.opponents)
     if (o.goalie) goalie_y = o.pos.y;
@@ -294,6 +309,7 @@ void ActionContext::add_shots(const ChainState& from, std::vector<ActionCandidat
   double best_score = -1e9;
   for (double y = -half_goal; y <= half_goal + 1e-9; y += half_goal / 6.0) {
     const Vec2 target{kPitchHalfLength + 0.5, y};
+    const double speed = first_speed_cap(from, target, max_speed);
     const auto steps = ball_steps_to_travel(speed, from.ball.dist(target), s.sp.ball_decay);
     if (!steps) continue;
     ++checks_;

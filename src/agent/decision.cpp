@@ -6,12 +6,14 @@
 #include <cmath>
 
 #include "gliders/agent/action_trace.h"
+#include "gliders/agent/defense.h"
 #include "gliders/agent/goalie.h"
 #include "gliders/agent/intercept.h"
 #include "gliders/agent/kick.h"
 #include "gliders/agent/neck.h"
 #include "gliders/agent/positioning.h"
 #include "gliders/agent/setplay.h"
+#include "gliders/agent/stamina.h"
 #include "gliders/core/angle.h"
 
 namespace gliders::agent {
@@ -53,7 +55,10 @@ void apply(const Act& a, CommandSet& out) {
 }
 
 std::optional<Act> execute_plan(const Scene& s, const KickPlan& plan) {
-  auto r = smart_kick(s, plan.target, plan.first_speed);
+  // the search planned single kicks under pressure (ActionContext): execute them as such
+  SmartKickOptions opt;
+  if (ball_under_pressure(s, ActionGenConfig{}.pressure_dist)) opt.max_steps = 1;
+  auto r = smart_kick(s, plan.target, plan.first_speed, opt);
   if (!r) return std::nullopt;
   Act a = r->first;
   a.label = plan.kind.empty() ? "kick" : plan.kind;
@@ -96,6 +101,11 @@ Scene rotated_180(const Scene& s) {
     }
   return r;
 }
+
+// The holder's safety rule near our own goal (BaseBrain::with_ball).
+constexpr double kClearZoneX = -30.0;       ///< ball this deep in our half
+constexpr double kClearPressureDist = 4.0;  ///< m: an opponent this close to the ball
+constexpr int kClearMargin = 3;             ///< a keep with less margin (steps) is cleared instead
 
 bool is_before_kick_off(const GameMode& m) {
   return m.type == PlayModeType::BeforeKickOff || m.type == PlayModeType::AfterGoal;
@@ -291,7 +301,16 @@ Act BaseBrain::with_ball(const Scene& s) {
   std::optional<Act> act;
   if (!r.chain.empty()) {
     trace_.chosen = trace_candidate(r.chain);
-    act = execute_first(s, r.chain.front().action);
+    const ActionCandidate& first = r.chain.front().action;
+    // near our goal a hold or dribble that an opponent may still reach risks a shot on our
+    // goal when it fails: the ball goes far away instead
+    const bool risky_keep = (first.kind == ActionKind::Hold || first.kind == ActionKind::Dribble) &&
+                            first.margin < kClearMargin;
+    if (s.ball.pos.x < kClearZoneX && risky_keep && ball_under_pressure(s, kClearPressureDist)) {
+      act = execute_plan(s, clear_plan(s));
+      if (act) act->named("clear_under_pressure");
+    }
+    if (!act) act = execute_first(s, first);
   }
   trace_.think_us = std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - start).count();
   if (act) return *act;
@@ -328,13 +347,31 @@ Act BaseBrain::without_ball(const Scene& s) {
   bool opp_has_ball = false;
   for (const auto& o : s.opponents)
     if (o.pos_count <= 1 && o.pos.dist(s.ball.pos) <= s.default_type.kickable_area(s.sp)) opp_has_ball = true;
-  if (!locked && opp_has_ball && tackle_probability(s) >= 0.8)
+  // near our goal a likely tackle beats waiting for a certain one: his next kick may be a shot
+  const double tackle_min = s.ball.pos.x < -kPenaltyAreaX + 5.0 ? 0.6 : 0.8;
+  if (!locked && opp_has_ball && tackle_probability(s) >= tackle_min)
     return tackle_towards(s, {kPitchHalfLength, 0.0});
 
   const InterceptTable table = intercept_table(s);
-  if (!locked && s.ball.known() && table.self.steps <= table.teammate.steps && table.self.steps < kUnknownCount)
+  const int self_min = table.self.steps, mate_min = table.teammate.steps, opp_min = table.opponent.steps;
+  // chase the ball when we get there first or nearly so; a ball the opponent controls well
+  // before us is pressed (goal side) instead of chased from behind
+  const bool chase = self_min <= 3 || (self_min <= mate_min && self_min < opp_min + 3);
+  if (!locked && s.ball.known() && self_min < kUnknownCount && mate_min > 0 && chase)
     if (auto a = body_intercept(s, table)) return *a;
+  if (!locked && s.ball.known())
+    if (auto a = block(s, table)) return *a;
   return position_by_formation(s);
+}
+
+std::optional<Act> BaseBrain::block(const Scene& s, const InterceptTable& table) {
+  const auto plan = block_plan(s, table);
+  if (!plan || plan->blocker != s.self.unum) return std::nullopt;
+  GoToOptions opt;
+  opt.dist_thr = 0.5;
+  if (auto g = go_to_point(s, plan->point, opt)) return g->named("block");
+  if (auto t = turn_to_point(s, s.ball.pos, 15.0)) return t->named("block_face");
+  return std::nullopt;
 }
 
 Act BaseBrain::position_by_formation(const Scene& s) {
@@ -344,15 +381,14 @@ Act BaseBrain::position_by_formation(const Scene& s) {
   if (cfg_.positioning == OffBallPositioning::DesirableStates) {
     const PositionChoice c = choose_position(s, f, table);
     if (trace_.cycle < 0) trace_ = position_trace(s, c);  // the holder search did not trace
-    return go_to_position(s, c);
+    return go_to_position(s, c, positioning_dash_power(s, table, mem_.recovering));
   }
   Vec2 p = f.position(s.self.unum, s.ball.pos);
   if (s.offside_line_x > 0.0) p.x = std::min(p.x, s.offside_line_x - 1.0);
   if (trace_.cycle < 0) trace_ = formation_trace(s, p);
   GoToOptions opt;
-  const double dist = p.dist(s.self.pos);
   opt.dist_thr = std::max(1.0, s.ball.pos.dist(p) * 0.08);
-  opt.max_power = dist > 8.0 || !ours ? 100.0 : 60.0;
+  opt.max_power = positioning_dash_power(s, table, mem_.recovering);
   if (auto g = go_to_point(s, p, opt)) return g->named("formation");
   if (auto t = turn_to_point(s, s.ball.pos, 15.0)) return t->named("formation_face");
   return Act{}.named("formation_wait");
@@ -383,6 +419,16 @@ Act BaseBrain::goalie(const Scene& s) {
     if (in_area && table.self.steps <= table.teammate.steps && table.self.steps < table.opponent.steps + 3 &&
         !(mem_.setplay_kicked && mem_.dashed_since_kick))
       if (auto a = body_intercept(s, table)) return a->named("goalie_intercept");
+    // an opponent dribbling in our area close by: step onto the ball, to catch it the moment
+    // it comes within reach (waiting on the line only lets him choose the corner)
+    const bool ball_in_area = s.ball.pos.x < -kPenaltyAreaX && std::fabs(s.ball.pos.y) < kPenaltyAreaHalfWidth;
+    if (ball_in_area && table.opponent.steps <= 1 && s.ball.pos.dist(s.self.pos) < 5.0 &&
+        !(mem_.setplay_kicked && mem_.dashed_since_kick)) {
+      GoToOptions opt;
+      opt.dist_thr = 0.3;
+      opt.save_stamina = false;
+      if (auto g = go_to_point(s, s.ball.pos, opt)) return g->named("goalie_charge");
+    }
   }
   GoToOptions opt;
   opt.dist_thr = 0.7;

@@ -12,13 +12,27 @@ namespace gliders::agent {
 
 Vec2 goalie_position(const Scene& s) {
   const Vec2 goal{-kPitchHalfLength, 0.0};
-  Vec2 ball = s.ball.pos;
-  const double dist = ball.dist(goal);
-  // nearer the goal line when the ball is close (angle coverage), further out when far
-  const double r = std::clamp(dist * 0.12, 1.5, 5.0);
-  Vec2 p = goal + (ball - goal).with_length(r);
-  p.x = std::max(p.x, -kPitchHalfLength + 0.8);
-  p.y = std::clamp(p.y, -s.sp.goal_width / 2.0 + 0.5, s.sp.goal_width / 2.0 - 0.5);
+  const double post_y = s.sp.goal_width / 2.0;
+  const Vec2 ball = s.ball.pos;
+  // further out when the ball is far (he has time to come back), near the line when it is close
+  const double depth = std::clamp(ball.dist(goal) * 0.1, 1.0, 4.0);
+  const double line_x = -kPitchHalfLength + depth;
+  if (ball.x <= line_x + 0.5) {
+    // the ball level with him or behind: guard the near post
+    const double y = std::copysign(post_y - 0.6, ball.y);
+    return {-kPitchHalfLength + 0.6, y};
+  }
+  // on the bisector of the angle the goal mouth spans at the ball: equally far from both
+  // shooting lanes along the posts
+  const Vec2 to_near = (Vec2{-kPitchHalfLength, -post_y} - ball).with_length(1.0);
+  const Vec2 to_far = (Vec2{-kPitchHalfLength, post_y} - ball).with_length(1.0);
+  const Vec2 dir = to_near + to_far;
+  Vec2 p{line_x, 0.0};
+  if (dir.x < -1e-6) {
+    const double t = (line_x - ball.x) / dir.x;
+    p.y = ball.y + dir.y * t;
+  }
+  p.y = std::clamp(p.y, -post_y + 0.6, post_y - 0.6);
   return p;
 }
 
@@ -30,8 +44,15 @@ std::optional<Act> goalie_catch(const Scene& s, bool back_pass_risk) {
   const Vec2 b = s.ball.pos;
   if (!(b.x < -kPenaltyAreaX && std::fabs(b.y) < kPenaltyAreaHalfWidth)) return std::nullopt;
   const double dist = b.dist(s.self.pos);
-  if (dist > s.self_type.reliable_catchable_length(s.sp) + 0.05) return std::nullopt;
-  const double dir = normalize_deg((b - s.self.pos).th() - s.self.body);
+  // the catch area is a rectangle (reliable length along the catch direction, catch_area_w
+  // across): a ball beyond its length is still inside near a corner, caught by aiming aside
+  const double len = s.self_type.reliable_catchable_length(s.sp);
+  const double half_w = s.sp.catchable_area_w / 2.0 - 0.05;
+  if (dist > std::hypot(len, half_w) - 0.02) return std::nullopt;
+  double aside = 0.0;
+  if (dist > len - 0.02) aside = std::asin(std::min(1.0, half_w / dist)) * kRad2Deg;
+  double dir = normalize_deg((b - s.self.pos).th() - s.self.body);
+  dir = dir + (dir > 0.0 ? -aside : aside);
   if (dir < s.sp.min_catch_angle || dir > s.sp.max_catch_angle) return std::nullopt;
   return Act::catch_ball(dir).named("catch");
 }

@@ -268,12 +268,11 @@ PositionChoice choose_position(const Scene& s, const Formation& f, const Interce
   return out;
 }
 
-Act go_to_position(const Scene& s, const PositionChoice& c) {
+Act go_to_position(const Scene& s, const PositionChoice& c, double calm_power) {
   const Vec2 p = c.chosen.point;
   const Tactic t = c.chosen.state.tactic;
   const std::string label = "position_" + std::string(tactic_name(t));
   GoToOptions opt;
-  const double dist = p.dist(s.self.pos);
   switch (t) {
     case Tactic::Mark:
       opt.dist_thr = 0.7;
@@ -282,9 +281,9 @@ Act go_to_position(const Scene& s, const PositionChoice& c) {
       opt.dist_thr = 1.0;
       break;
     default:
-      // like the formation positioning: loose when far from the ball, calm when there is time
+      // like the formation positioning: loose when far from the ball, at the stamina's pace
       opt.dist_thr = std::max(1.0, s.ball.pos.dist(p) * 0.08);
-      opt.max_power = dist > 8.0 || !c.our_ball ? 100.0 : 60.0;
+      opt.max_power = calm_power;
       break;
   }
   if (auto g = go_to_point(s, p, opt)) return g->named(label);

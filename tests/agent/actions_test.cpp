@@ -121,11 +121,16 @@ TEST(Actions, ContestedCandidatesOnlyBeyondTheGivenX) {
     const auto more = generate_actions(s, cfg);
     int here = 0;
     for (const auto& a : more) {
-      if (a.margin >= 1 && a.kind != ActionKind::SelfPass) continue;
-      if (a.kind == ActionKind::SelfPass && a.margin >= 2) continue;
+      // the margin each kind needs when it is not contested
+      const std::string_view family = action_family(a.kind);
+      const int need = a.kind == ActionKind::SelfPass ? cfg.min_dribble_margin + 1
+                       : family == "dribble"           ? cfg.min_dribble_margin
+                       : a.kind == ActionKind::Shoot    ? cfg.min_shot_margin
+                                                        : cfg.min_pass_margin;
+      if (a.kind == ActionKind::Hold || a.margin >= need) continue;
       ++here;
       EXPECT_GT(a.plan.target.x, 30.0) << action_kind_name(a.kind);
-      EXPECT_GE(a.margin, 0);
+      EXPECT_EQ(a.margin, need - 1) << action_kind_name(a.kind);
     }
     // the safe candidates are all still there, the contested ones come on top
     EXPECT_EQ(more.size(), safe.size() + static_cast<std::size_t>(here)) << k;

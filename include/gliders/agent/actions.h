@@ -82,7 +82,14 @@ struct ActionGenConfig {
   bool through_passes = true;
   bool self_passes = true;
   double opponent_close_in = 0.6; ///< metres per elapsed step the opponents move towards the ball
+  /// m: an opponent this close to the ball can tackle it before a multi-step kick is done, so
+  /// the first action of a chain must then be a single kick (ball_under_pressure)
+  double pressure_dist = 3.2;
 };
+
+/// An opponent seen recently is within `dist` of the ball: a kick that needs more than one
+/// step (the ball first moved round the player) would likely be tackled or kicked away meanwhile.
+bool ball_under_pressure(const Scene& s, double dist);
 
 /// The moving parts of a search: the root scene (self included among the teammates, an
 /// assumed goalie when theirs is not seen) and a scratch copy whose players are moved for the
@@ -110,6 +117,10 @@ class ActionContext {
   Scene root_;
   Scene work_;  ///< root_ with the players moved for the state being expanded
   int checks_ = 0;
+  bool pressure_ = false;  ///< first actions are single kicks (ball_under_pressure)
+  /// The first speed an action from `from` in direction `dir` can have: `speed`, or at most
+  /// what one kick gives when the root is under pressure.
+  double first_speed_cap(const ChainState& from, Vec2 target, double speed) const;
 };
 
 /// Margins are counted up to this many steps (more is "safe" for every rating).

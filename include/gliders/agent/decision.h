@@ -20,6 +20,7 @@
 #include "gliders/agent/brain.h"
 #include "gliders/agent/chain_search.h"
 #include "gliders/agent/formation.h"
+#include "gliders/agent/intercept.h"
 #include "gliders/agent/skills.h"
 
 namespace gliders::agent {
@@ -55,6 +56,7 @@ struct BaseMemory {
   int goalie_moves = 0;
   BodyCommand last_body = BodyCommand::None;
   std::optional<Vec2> prev_ball_vel;  ///< last cycle's ball velocity, when it was observed
+  bool recovering = false;        ///< stamina recovery mode (positioning_dash_power)
 };
 
 class BaseBrain : public Brain {
@@ -74,6 +76,8 @@ class BaseBrain : public Brain {
   Act without_ball(const Scene& s);
   Act goalie(const Scene& s);
   Act position_by_formation(const Scene& s);
+  /// Their ball and we block the dribbler first (block_plan): stand in his way.
+  std::optional<Act> block(const Scene& s, const InterceptTable& table);
   void after_decision(const Scene& s, Act& a);
   BaseConfig cfg_;
   BaseMemory mem_;

@@ -116,7 +116,9 @@ PositionChoice choose_position(const Scene& s, const Formation& f, const Interce
                                const PositioningDef& def = DefaultPositioningDef());
 
 /// Turn/dash to the chosen point (or face the ball when there), labelled "position_<tactic>".
-Act go_to_position(const Scene& s, const PositionChoice& c);
+/// Home and mobility points are approached with `calm_power` (positioning_dash_power), mark
+/// and block points at full power.
+Act go_to_position(const Scene& s, const PositionChoice& c, double calm_power = 100.0);
 
 /// The decision trace of a choice: role "position", the chosen and the top candidates.
 DecisionTrace position_trace(const Scene& s, const PositionChoice& c, const PositioningDef& def = DefaultPositioningDef());

@@ -1,0 +1,141 @@
+// Stamina pacing, blocking a dribbler, the goalie's angle and single kicks under pressure.
+#include <gtest/gtest.h>
+
+#include "gliders/agent/actions.h"
+#include "gliders/agent/decision.h"
+#include "gliders/agent/defense.h"
+#include "gliders/agent/goalie.h"
+#include "gliders/agent/kick.h"
+#include "gliders/agent/stamina.h"
+#include "skills_test_support.h"
+
+namespace gliders::agent {
+namespace {
+
+using testing::make_scene;
+using testing::player;
+
+// ---- stamina ----
+TEST(Stamina, CalmPaceIsAboutTheRecoveryNotFullPower) {
+  Scene s = make_scene({0, 0}, 0.0, {20, 0});
+  s.opponents.push_back(player(Team::Theirs, 5, {25, 0}));
+  bool recovering = false;
+  const InterceptTable t = intercept_table(s);
+  const double p = positioning_dash_power(s, t, recovering);
+  const double inc = s.self_type.stamina_inc_max * s.self.recovery;
+  EXPECT_NEAR(p, std::min(inc * DefaultStaminaDef().calm_pace, s.sp.max_dash_power), 1e-9);
+  EXPECT_LT(p, s.sp.max_dash_power);
+  EXPECT_FALSE(recovering);
+}
+
+TEST(Stamina, RecoveryModeHasHysteresis) {
+  Scene s = make_scene({0, 0}, 0.0, {20, 0});
+  s.opponents.push_back(player(Team::Theirs, 5, {25, 0}));
+  const InterceptTable t = intercept_table(s);
+  bool recovering = false;
+  s.self.stamina = 0.45 * s.sp.stamina_max;
+  const double low = positioning_dash_power(s, t, recovering);
+  EXPECT_TRUE(recovering);
+  EXPECT_LT(low, s.self_type.stamina_inc_max);  // dashes less than it recovers
+  s.self.stamina = 0.6 * s.sp.stamina_max;      // between the two thresholds: still recovering
+  positioning_dash_power(s, t, recovering);
+  EXPECT_TRUE(recovering);
+  s.self.stamina = 0.75 * s.sp.stamina_max;
+  positioning_dash_power(s, t, recovering);
+  EXPECT_FALSE(recovering);
+}
+
+TEST(Stamina, BeatenDefenderSprintsAndEmptyCapacitySpendsTheRest) {
+  // their ball at x = -20, our defender at -15 (the ball is past him): full power
+  Scene s = make_scene({-15, 0}, 180.0, {-20, 0});
+  s.opponents.push_back(player(Team::Theirs, 9, {-20.5, 0}));
+  bool recovering = false;
+  EXPECT_DOUBLE_EQ(positioning_dash_power(s, intercept_table(s), recovering), s.sp.max_dash_power);
+  s.self.capacity = 0.0;
+  s.self.stamina = 40.0;
+  EXPECT_NEAR(positioning_dash_power(s, intercept_table(s), recovering), 40.0 + s.self_type.extra_stamina, 1e-9);
+}
+
+// ---- block ----
+TEST(Block, DribblerWayLeadsToOurGoal) {
+  const Vec2 start{-20, 10};
+  EXPECT_EQ(dribbler_position(start, 2, 2), start);
+  const Vec2 q = dribbler_position(start, 2, 12);
+  EXPECT_NEAR(q.dist(start), 10 * DefaultBlockDef().dribble_speed, 1e-9);
+  EXPECT_LT(q.dist({-52.5, 0}), start.dist({-52.5, 0}));
+}
+
+TEST(Block, TheDefenderAheadBlocksNotTheOneBehind) {
+  // an opponent dribbles at x = -20 towards our goal; self is 8 m goal side, a teammate 3 m
+  // behind the dribbler (he would only chase)
+  Scene s = make_scene({-28, 1}, 0.0, {-20, 0});
+  s.self.unum = 4;
+  s.opponents.push_back(player(Team::Theirs, 9, {-19.5, 0}, 180.0));
+  s.teammates.push_back(player(Team::Ours, 6, {-17, 0}, 180.0));
+  const InterceptTable t = intercept_table(s);
+  const auto plan = block_plan(s, t);
+  ASSERT_TRUE(plan.has_value());
+  EXPECT_EQ(plan->blocker, 4);
+  EXPECT_LT(plan->point.x, -20.0);  // in front of the dribbler, goal side
+  BaseBrain b;
+  const Act a = b.decide(s);
+  EXPECT_TRUE(a.label.rfind("block", 0) == 0 || a.label == "tackle") << a.label;
+}
+
+TEST(Block, NoBlockWhenWeGetTheBallFirst) {
+  Scene s = make_scene({-20, 0}, 0.0, {-19, 0});
+  s.opponents.push_back(player(Team::Theirs, 9, {-10, 0}, 180.0));
+  EXPECT_FALSE(block_plan(s, intercept_table(s)).has_value());
+}
+
+// ---- goalie ----
+TEST(Goalie, NearPostWhenTheBallIsLevelWithHim) {
+  Scene s = make_scene({-51, 0}, 0.0, {-51.5, 20});
+  s.self.goalie = true;
+  const Vec2 p = goalie_position(s);
+  EXPECT_GT(p.y, s.sp.goal_width / 2.0 - 1.0);
+  EXPECT_LT(p.y, s.sp.goal_width / 2.0);
+}
+
+TEST(Goalie, BisectorCoversTheAngle) {
+  // a ball wide on the left: he stands on the near side of the centre, closer to the near post
+  Scene s = make_scene({-51, 0}, 0.0, {-40, -15});
+  const Vec2 p = goalie_position(s);
+  EXPECT_LT(p.y, 0.0);
+  EXPECT_GT(p.y, -s.sp.goal_width / 2.0);
+  // he is between the ball and the goal line
+  EXPECT_LT(p.x, -40.0);
+  EXPECT_GT(p.x, -52.5);
+}
+
+TEST(Goalie, CatchesABallNearTheCornerOfTheCatchArea) {
+  Scene s = make_scene({-50, 0}, 0.0, {-48.75, 0.0});  // 1.25 m: beyond the length, inside the corner
+  s.self.goalie = true;
+  ASSERT_GT(1.25, s.self_type.reliable_catchable_length(s.sp));
+  const auto c = goalie_catch(s, false);
+  ASSERT_TRUE(c.has_value());
+  EXPECT_NE(c->a1, 0.0);  // aimed aside so the ball lies in the corner
+  s.ball.pos = {-48.5, 0.0};  // 1.5 m: out of reach
+  EXPECT_FALSE(goalie_catch(s, false).has_value());
+}
+
+// ---- pressure ----
+TEST(Pressure, FirstActionsAreSingleKicksWhenAnOpponentIsClose) {
+  Scene s = make_scene({0, 0}, 0.0, {0.6, 0.0});
+  s.teammates.push_back(player(Team::Ours, 9, {20, 5}));
+  ActionGenConfig cfg;
+  const auto free_actions = generate_actions(s, cfg);
+  s.opponents.push_back(player(Team::Theirs, 5, {2.5, 1.5}, 180.0));
+  EXPECT_TRUE(ball_under_pressure(s, cfg.pressure_dist));
+  const auto pressed = generate_actions(s, cfg);
+  for (const auto& a : pressed) {
+    if (a.kind == ActionKind::Hold) continue;
+    // every first kick is within what one kick gives in its direction
+    const double dir = (a.plan.target - s.ball.pos).th();
+    EXPECT_LE(a.plan.first_speed, max_one_step_speed(s, dir) + 1e-9) << action_kind_name(a.kind);
+  }
+  EXPECT_FALSE(free_actions.empty());
+}
+
+}  // namespace
+}  // namespace gliders::agent
