@@ -395,7 +395,9 @@ TEST_P(StatsFixture, FiguresAreConsistent) {
     EXPECT_LE(s.through_passes, s.passes_completed);
     EXPECT_GT(s.kicks, 0);
     EXPECT_GT(s.distance_total(), 0);
-    EXPECT_GT(s.stamina_mean[0], 0);
+    if (m.counters) {
+      EXPECT_GT(s.stamina_mean[0], 0);  // v1/v2 shows hold no stamina
+    }
     const int thirds = s.ball_cycles_by_third[0] + s.ball_cycles_by_third[1] + s.ball_cycles_by_third[2];
     EXPECT_EQ(thirds, m.play_on_cycles);
   }
