@@ -18,6 +18,7 @@
 #include <csignal>
 
 #include "commands.h"
+#include "gliders/tournament/figures.h"
 #include "gliders/tournament/netgame.h"
 #include "gliders/tournament/report.h"
 #include "gliders/tournament/runner.h"
@@ -182,6 +183,15 @@ Run add_tournament(CLI::App& app) {
                      {"lower", res->sprt->lower},
                      {"upper", res->sprt->upper},
                      {"decision", tournament::to_string(res->sprt->decision)}};
+      // Per-team match figures (docs/stats.md): mean and 95% CI over the games that have them.
+      nlohmann::json figs = nlohmann::json::object();
+      for (const auto& m : tournament::figure_means(res->games)) {
+        const auto ci = [](const tournament::MeanCi& v) {
+          return nlohmann::json{{"n", v.n}, {"mean", v.mean}, {"ci95_low", v.low}, {"ci95_high", v.high}};
+        };
+        figs[m.name] = {{"a", ci(m.a)}, {"b", ci(m.b)}};
+      }
+      j["figures"] = figs;
       fmt::print("{}\n", j.dump());
     } else {
       fmt::print("{} vs {}: {} games ({} failed)  W/D/L {}/{}/{}  points {}  goals {}:{}\n", c.team_a, c.team_b,
@@ -190,6 +200,16 @@ Run add_tournament(CLI::App& app) {
       if (res->sprt)
         fmt::print("SPRT llr {:.3f} [{:.3f}, {:.3f}]: {}{}\n", res->sprt->llr, res->sprt->lower, res->sprt->upper,
                    tournament::to_string(res->sprt->decision), res->stopped_early ? " (stopped early)" : "");
+      // The main match figures per team (all of them in --json and report.html).
+      static const char* const kShown[] = {"shots", "shots_on_target", "possession", "passes_completed", "kicks",
+                                           "tackles", "stamina_end_mean"};
+      for (const auto& m : tournament::figure_means(res->games)) {
+        if (m.a.n == 0) break;
+        for (const char* k : kShown)
+          if (m.name == k)
+            fmt::print("{:<18} A {:9.2f} [{:.2f}, {:.2f}]   B {:9.2f} [{:.2f}, {:.2f}]\n", m.name, m.a.mean, m.a.low,
+                       m.a.high, m.b.mean, m.b.low, m.b.high);
+      }
     }
     return 0;
   };

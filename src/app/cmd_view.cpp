@@ -11,7 +11,9 @@
 
 #include "commands.h"
 #include "gliders/log/decision_log.h"
+#include "gliders/log/rcg.h"
 #include "gliders/log/replay.h"
+#include "gliders/log/stats.h"
 #include "gliders/view/reports.h"
 #include "gliders/view/server.h"
 
@@ -29,6 +31,13 @@ std::vector<std::filesystem::path> conversion_inputs(const std::filesystem::path
   const std::string stream = log::decision_logs_next_to(rcg.string());
   if (stream.empty()) return {};
   return {stream};
+}
+
+// The match statistics behind /api/stats (docs/stats.md).
+Result<std::string> rcg_stats(const std::filesystem::path& rcg) {
+  auto game = log::read_rcg(rcg.string());
+  if (!game) return tl::unexpected(game.error());
+  return log::stats_json(log::compute_stats(*game));
 }
 
 }  // namespace
@@ -64,6 +73,7 @@ Run add_view(CLI::App& app) {
     o.port = opt->port;
     o.max_depth = opt->depth;
     o.conversion_inputs = conversion_inputs;
+    o.stats = rcg_stats;
     o.cache_dir = opt->cache.empty() ? view::default_cache_dir() : std::filesystem::path(opt->cache);
     std::error_code ec;
     o.web_dir = opt->web.empty() ? view::default_web_dir(std::filesystem::read_symlink("/proc/self/exe", ec))

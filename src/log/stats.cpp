@@ -160,14 +160,12 @@ class Analyser {
  public:
   Analyser(const Game& g, MatchStats& out) : g_(g), p_(read_params(g)), s_(out) {
     s_.half_cycles = p_.half_cycles;
-    for (const Frame& f : g.frames)
-      for (const Player& pl : f.players)
-        if (pl.counters.kick || pl.counters.dash || pl.counters.turn) {
-          s_.counters = true;
-          goto done;
-        }
-    s_.counters = false;
-  done:;
+    // v1/v2 logs have no command counters: every one stays 0 for the whole game.
+    s_.counters = std::any_of(g.frames.begin(), g.frames.end(), [](const Frame& f) {
+      return std::any_of(f.players.begin(), f.players.end(), [](const Player& pl) {
+        return pl.counters.kick || pl.counters.dash || pl.counters.turn;
+      });
+    });
   }
 
   void run() {

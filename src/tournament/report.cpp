@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "gliders/core/web_text.h"
+#include "gliders/tournament/figures.h"
 #include "gliders/tournament/runner.h"
 #include "gliders/tournament/stats.h"
 
@@ -189,6 +190,126 @@ std::string games_table_html(const std::vector<GameRecord>& games, const fs::pat
   return h;
 }
 
+
+// ------------------------------------------------------------------ match figures (figures.h)
+
+struct Series {
+  std::string name, cls;
+  std::vector<double> values;
+};
+
+// Lines over x = 0..n-1 between y_lo and y_hi; `ref` draws a dashed reference line (NaN: none).
+std::string lines_svg(const std::string& id, const std::string& aria, const std::vector<Series>& series, double y_lo,
+                      double y_hi, double ref, const std::string& x_first, const std::string& x_last,
+                      const std::string& x_label) {
+  Plot p;
+  std::size_t n = 0;
+  for (const auto& sr : series) n = std::max(n, sr.values.size());
+  const auto x_of = [&](std::size_t k) {
+    return p.left + (n <= 1 ? 0.5 : static_cast<double>(k) / static_cast<double>(n - 1)) * p.inner_w();
+  };
+  const auto y_of = [&](double v) { return p.top + (y_hi - v) / (y_hi - y_lo) * p.inner_h(); };
+  std::string s = fmt::format("<svg id=\"{}\" class=\"chart\" viewBox=\"0 0 {} {}\" role=\"img\" aria-label=\"{}\">\n", id,
+                              p.width, p.height, aria);
+  s += fmt::format("<line class=\"axis\" x1=\"{}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\"/>\n", p.left, y_of(y_lo),
+                   p.left + p.inner_w(), y_of(y_lo));
+  if (!std::isnan(ref))
+    s += fmt::format("<line class=\"zero\" x1=\"{}\" y1=\"{:.1f}\" x2=\"{:.1f}\" y2=\"{:.1f}\"/>\n", p.left, y_of(ref),
+                     p.left + p.inner_w(), y_of(ref));
+  for (double v : {y_lo, y_hi})
+    s += fmt::format("<text class=\"label\" x=\"{}\" y=\"{:.1f}\" text-anchor=\"end\">{}</text>\n", p.left - 6, y_of(v) + 4,
+                     y_hi <= 1.0 ? fmt::format("{:.1f}", v) : fmt::format("{:.0f}", v));
+  double legend_x = p.left + 8;
+  for (const auto& sr : series) {
+    std::string pts;
+    for (std::size_t k = 0; k < sr.values.size(); ++k) pts += fmt::format("{:.1f},{:.1f} ", x_of(k), y_of(sr.values[k]));
+    s += fmt::format("<polyline class=\"series {}\" data-name=\"{}\" data-points=\"{}\" points=\"{}\"/>\n", sr.cls,
+                     html_escape(sr.name), sr.values.size(), pts);
+    if (sr.values.size() == 1)
+      s += fmt::format("<circle class=\"series {}\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3\"/>\n", sr.cls, x_of(0),
+                       y_of(sr.values[0]));
+    s += fmt::format("<text class=\"legend {}\" x=\"{:.1f}\" y=\"{:.1f}\">{}</text>\n", sr.cls, legend_x, p.top + 10,
+                     html_escape(sr.name));
+    legend_x += 14 + 7.0 * static_cast<double>(sr.name.size());
+  }
+  s += fmt::format("<text class=\"label\" x=\"{}\" y=\"{:.1f}\">{}</text>\n", p.left, p.height - 14, html_escape(x_first));
+  s += fmt::format("<text class=\"label\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"end\">{}</text>\n", p.left + p.inner_w(),
+                   p.height - 14, html_escape(x_last));
+  s += fmt::format("<text class=\"label\" x=\"{:.1f}\" y=\"{:.1f}\" text-anchor=\"middle\">{}</text>\n",
+                   p.left + p.inner_w() / 2, p.height - 2, html_escape(x_label));
+  s += "</svg>\n";
+  return s;
+}
+
+std::string mean_ci_text(const MeanCi& m, bool share) {
+  const auto v = [&](double x) { return share ? fmt::format("{:.3f}", x) : fmt::format("{:.1f}", x); };
+  if (m.n < 2) return v(m.mean);
+  return fmt::format("{} [{}, {}]", v(m.mean), v(m.low), v(m.high));
+}
+
+bool is_share(const std::string& name) {
+  return name == "possession" || name == "pass_completion" || name.find("third") != std::string::npos;
+}
+
+// The figures shown first; the rest are behind a <details>.
+bool is_key_figure(const std::string& name) {
+  static const char* const kKey[] = {"goals",     "shots",           "shots_on_target", "possession",
+                                     "passes",    "pass_completion", "interceptions",   "dribbles",
+                                     "tackles",   "tackles_won",     "fouls",           "stamina_end_mean",
+                                     "below_recovery_cycles", "distance_total"};
+  for (const char* k : kKey)
+    if (name == k) return true;
+  return false;
+}
+
+std::string figures_html(const ReportData& d, bool tables) {
+  const auto means = figure_means(d.games);
+  const SliceCurves curves = slice_curves(d.games);
+  if (curves.games == 0)
+    return tables ? "<p id=\"no-figures\">No match figures yet (they come from the games' rcg logs).</p>\n" : "";
+  const std::string a = html_escape(param(d, "team_a")), b = html_escape(param(d, "team_b"));
+  std::string h = fmt::format(
+      "<p>Per game, mean with its 95% confidence interval over {} game{} (docs/stats.md defines each figure).</p>\n",
+      curves.games, curves.games == 1 ? "" : "s");
+  const auto table = [&](bool key) {
+    std::string t = fmt::format("<table class=\"figures\" id=\"{}\">\n<thead><tr><th>figure</th><th>A: {}</th><th>B: {}</th>"
+                                "</tr></thead>\n<tbody>\n",
+                                key ? "figures" : "figures-all", a, b);
+    for (const auto& m : means) {
+      if (is_key_figure(m.name) != key) continue;
+      t += fmt::format("<tr data-figure=\"{}\"><th>{}</th><td>{}</td><td>{}</td></tr>\n", m.name, m.name,
+                       mean_ci_text(m.a, is_share(m.name)), mean_ci_text(m.b, is_share(m.name)));
+    }
+    return t + "</tbody>\n</table>\n";
+  };
+  if (tables) {
+    h += table(true);
+    return h + "<details><summary>all figures</summary>\n" + table(false) + "</details>\n";
+  }
+  h.clear();
+  const auto poss = per_game(d.games, "possession");
+  const auto stam = per_game(d.games, "stamina_end_mean");
+  Series pa{"A possession", "team-a", {}}, sa{"A", "team-a", {}}, sb{"B", "team-b", {}};
+  for (const auto& g : poss) pa.values.push_back(g.a);
+  for (const auto& g : stam) {
+    sa.values.push_back(g.a);
+    sb.values.push_back(g.b);
+  }
+  const std::string first = poss.empty() ? "" : fmt::format("game {}", poss.front().index);
+  const std::string last = poss.empty() ? "" : fmt::format("game {}", poss.back().index);
+  h += "<h2>Possession over the games (team A's share)</h2>\n" +
+       lines_svg("possession-games", "team A's possession share per game", {pa}, 0, 1, 0.5, first, last, "games");
+  h += "<h2>Stamina at the end of each game (team mean)</h2>\n" +
+       lines_svg("stamina-games", "mean stamina at the end of each game", {sa, sb}, 0, 8000, NAN, first, last, "games");
+  h += "<h2>Stamina over match time (team mean, 10 slices per half, mean over the games)</h2>\n" +
+       lines_svg("stamina-time", "mean stamina over match time", {{"A", "team-a", curves.stamina_a}, {"B", "team-b", curves.stamina_b}},
+                 0, 8000, NAN, "kick-off", "end", "match time");
+  h += "<h2>Possession over match time (team A's share, mean over the games)</h2>\n" +
+       lines_svg("possession-time", "team A's possession share over match time", {{"A possession", "team-a", curves.possession_a}},
+                 0, 1, 0.5, "kick-off", "end", "match time");
+  return h;
+}
+
 constexpr const char* kStyle = R"(<style>
 body { font: 14px/1.4 system-ui, sans-serif; margin: 1.5em auto; max-width: 980px; color: #222; }
 h1 { font-size: 1.4em; } h2 { font-size: 1.1em; margin-top: 1.6em; }
@@ -203,6 +324,9 @@ tr.failed { background: #fff0f0; }
 .band { fill: #90caf9; opacity: 0.5; stroke: none; }
 polyline.mean { fill: none; stroke: #1565c0; stroke-width: 2; } circle.mean { fill: #1565c0; }
 .label { font-size: 11px; fill: #555; }
+polyline.series { fill: none; stroke-width: 2; } .team-a { stroke: #1565c0; fill: #1565c0; } .team-b { stroke: #ef6c00; fill: #ef6c00; }
+text.legend { font-size: 11px; stroke: none; }
+table.figures td { font-variant-numeric: tabular-nums; }
 </style>
 )";
 
@@ -237,12 +361,14 @@ std::string render_report(const ReportData& data, const fs::path& dir) {
       "Regenerate with <code>gliders report DIR</code>.</p>\n",
       html_escape(param(data, "seed")));
   h += summary_html(data, s);
+  h += "<h2>Match figures</h2>\n" + figures_html(data, true);
   if (gd.empty()) {
     h += "<p id=\"no-games\">No finished games yet.</p>\n";
   } else {
     h += "<h2>Goal differences</h2>\n" + histogram_svg(gd);
     h += "<h2>Running mean goal difference with its 95% confidence interval</h2>\n" + running_mean_svg(gd);
   }
+  h += figures_html(data, false);
   h += "<h2>Games</h2>\n" + games_table_html(data.games, dir);
   h += "</body>\n</html>\n";
   return h;

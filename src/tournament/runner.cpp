@@ -16,6 +16,7 @@
 #include <sstream>
 #include <thread>
 
+#include "gliders/tournament/figures.h"
 #include "gliders/tournament/netgame.h"
 #include "gliders/tournament/process.h"
 #include "gliders/tournament/slurm.h"
@@ -172,6 +173,8 @@ GameRecord game_record(const TournamentConfig& cfg, int index, const std::string
   g.score_a = g.a_left ? score->first : score->second;
   g.score_b = g.a_left ? score->second : score->first;
   g.ok = true;
+  // The match figures come from the rcg the game wrote (fast mode and network games alike).
+  attach_figures(cfg.out, g);
   return g;
 }
 
@@ -467,6 +470,13 @@ Result<TournamentResult> run_tournament(const TournamentConfig& cfg,
   if (!store) return tl::unexpected(store.error());
   auto recorded = (*store)->games();
   if (!recorded) return tl::unexpected(recorded.error());
+  // Games recorded before the figures existed get them now, from their logs.
+  for (auto& g : *recorded) {
+    if (!g.ok || !g.stats.empty()) continue;
+    attach_figures(cfg.out, g);
+    if (!g.stats.empty())
+      if (auto p = (*store)->put(g); !p) return tl::unexpected(p.error());
+  }
   Book book{cfg, **store, std::move(*recorded), {}, false, 0, Clock::now(), on_progress};
   std::set<int> done_idx;
   for (const auto& g : book.games) done_idx.insert(g.index);

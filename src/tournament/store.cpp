@@ -46,6 +46,14 @@ Result<std::unique_ptr<Store>> Store::open(const std::string& path, const std::m
                               " duration_s REAL, rcg TEXT, rcl TEXT, status TEXT, reason TEXT);");
       !r)
     return tl::unexpected(r.error());
+  // Stores written before the match figures existed get their column (the old rows have none).
+  bool has_stats = false;
+  {
+    Stmt cols(db, "PRAGMA table_info(games)");
+    while (sqlite3_step(cols.s) == SQLITE_ROW) has_stats = has_stats || cols.col_text(1) == "stats";
+  }
+  if (!has_stats)
+    if (auto r = exec(db, path, "ALTER TABLE games ADD COLUMN stats TEXT"); !r) return tl::unexpected(r.error());
   std::map<std::string, std::string> stored;
   {
     Stmt q(db, "SELECT key, value FROM params");
@@ -81,7 +89,7 @@ Store::~Store() { sqlite3_close(db_); }
 Result<void> Store::put(const GameRecord& g) {
   Stmt q(db_,
          "INSERT OR REPLACE INTO games(idx, seed, team_a, team_b, a_left, score_a, score_b, goal_diff, duration_s,"
-         " rcg, rcl, status, reason) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?)");
+         " rcg, rcl, status, reason, stats) VALUES(?,?,?,?,?,?,?,?,?,?,?,?,?,?)");
   sqlite3_bind_int(q.s, 1, g.index);
   sqlite3_bind_int64(q.s, 2, static_cast<sqlite3_int64>(g.seed));
   q.text(3, g.team_a);
@@ -95,14 +103,18 @@ Result<void> Store::put(const GameRecord& g) {
   q.text(11, g.rcl);
   q.text(12, g.ok ? "ok" : "failed");
   q.text(13, g.reason);
+  if (g.stats.empty())
+    sqlite3_bind_null(q.s, 14);
+  else
+    q.text(14, g.stats);
   if (sqlite3_step(q.s) != SQLITE_DONE) return fail("results.sqlite", 0, sqlite3_errmsg(db_));
   return {};
 }
 
 Result<std::vector<GameRecord>> Store::games() const {
   Stmt q(db_,
-         "SELECT idx, seed, team_a, team_b, a_left, score_a, score_b, duration_s, rcg, rcl, status, reason"
-         " FROM games ORDER BY idx");
+         "SELECT idx, seed, team_a, team_b, a_left, score_a, score_b, duration_s, rcg, rcl, status, reason,"
+         " stats FROM games ORDER BY idx");
   std::vector<GameRecord> out;
   int rc;
   while ((rc = sqlite3_step(q.s)) == SQLITE_ROW) {
@@ -119,6 +131,7 @@ Result<std::vector<GameRecord>> Store::games() const {
     g.rcl = q.col_text(9);
     g.ok = q.col_text(10) == "ok";
     g.reason = q.col_text(11);
+    g.stats = q.col_text(12);
     out.push_back(std::move(g));
   }
   if (rc != SQLITE_DONE) return fail("results.sqlite", 0, sqlite3_errmsg(db_));

@@ -3,6 +3,7 @@
 #include <httplib.h>
 
 #include <fstream>
+#include <map>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -54,6 +55,8 @@ struct Server::Impl {
   Converter converter;
   httplib::Server http;
   std::mutex convert_mutex;  // one conversion at a time: they are CPU-bound and share the cache
+  std::mutex stats_mutex;
+  std::map<std::string, std::string> stats_cache;  // by cache_path(): a changed log is computed again
   bool bound = false;
 
   void send_error(httplib::Response& res, int status, const std::string& text) {
@@ -93,6 +96,26 @@ struct Server::Impl {
     return cached;
   }
 
+  void serve_stats(const httplib::Request& req, httplib::Response& res) {
+    if (!req.has_param("path")) return send_error(res, 400, "missing ?path=");
+    auto file = resolve_inside(options.root, req.get_param_value("path"));
+    if (!file) return send_error(res, status_of(file.error()), file.error().what);
+    const FileKind kind = classify(*file);
+    if (kind == FileKind::Other) return send_error(res, 403, "forbidden: not a replay or rcg log");
+    if (kind == FileKind::Replay || !options.stats)
+      return send_error(res, 404, "no statistics: they are computed from rcg logs (a replay lacks the counters)");
+    const std::string key = cache_path(options.cache_dir, *file).string();
+    std::lock_guard<std::mutex> lock(stats_mutex);
+    auto it = stats_cache.find(key);
+    if (it == stats_cache.end()) {
+      auto json = options.stats(*file);
+      if (!json) return send_error(res, 500, "statistics failed: " + json.error().to_string());
+      it = stats_cache.emplace(key, std::move(*json)).first;
+    }
+    res.set_header("Cache-Control", "no-store");
+    res.set_content(it->second, "application/json");
+  }
+
   void setup_routes() {
     add_report_routes(http, options);  // /reports, /report/... (reports.h)
     http.Get("/", [this](const httplib::Request&, httplib::Response& res) { serve_static("index.html", res); });
@@ -112,6 +135,7 @@ struct Server::Impl {
       res.set_header("Cache-Control", "no-store");
       res.set_content(j.dump(), "application/json");
     });
+    http.Get("/api/stats", [this](const httplib::Request& req, httplib::Response& res) { serve_stats(req, res); });
     http.Get("/api/replay", [this](const httplib::Request& req, httplib::Response& res) {
       if (!req.has_param("path")) return send_error(res, 400, "missing ?path=");
       auto file = resolve_inside(options.root, req.get_param_value("path"));

@@ -80,6 +80,26 @@ std::vector<Row> rows(const fs::path& db_path) {
   sqlite3_close(db);
   return out;
 }
+// The stored match figures (docs/stats.md) of each game, by index.
+std::map<int, std::string> figures(const fs::path& db_path) {
+  std::map<int, std::string> out;
+  sqlite3* db = nullptr;
+  if (sqlite3_open_v2(db_path.string().c_str(), &db, SQLITE_OPEN_READONLY, nullptr) != SQLITE_OK) {
+    sqlite3_close(db);
+    return out;
+  }
+  sqlite3_busy_timeout(db, 2000);
+  sqlite3_stmt* q = nullptr;
+  if (sqlite3_prepare_v2(db, "SELECT idx, stats FROM games ORDER BY idx", -1, &q, nullptr) == SQLITE_OK) {
+    while (sqlite3_step(q) == SQLITE_ROW) {
+      const auto* t = sqlite3_column_text(q, 1);
+      out[sqlite3_column_int(q, 0)] = t ? reinterpret_cast<const char*>(t) : "";
+    }
+  }
+  sqlite3_finalize(q);
+  sqlite3_close(db);
+  return out;
+}
 }  // namespace
 
 TEST(TournamentE2E, KilledRunResumesWithEveryGameOnce) {
@@ -108,6 +128,7 @@ TEST(TournamentE2E, KilledRunResumesWithEveryGameOnce) {
   kill(first, SIGKILL);
   waitpid(first, &st, 0);
   const std::vector<Row> before = rows(out / "results.sqlite");
+  const std::map<int, std::string> figures_before = figures(out / "results.sqlite");
   ASSERT_GE(before.size(), 1u);
   EXPECT_LT(before.size(), 4u) << "the kill came after the whole tournament";
 
@@ -144,6 +165,29 @@ TEST(TournamentE2E, KilledRunResumesWithEveryGameOnce) {
   EXPECT_NEAR(j.at("mean_gd").get<double>(), sum_gd / 4.0, 1e-9);
   EXPECT_LE(j.at("ci95_low").get<double>(), j.at("mean_gd").get<double>());
   EXPECT_GE(j.at("ci95_high").get<double>(), j.at("mean_gd").get<double>());
+
+  // Every game's match figures were computed from its rcg and stored; the resumed run kept those
+  // of the games recorded before the kill, and the summary and report show the per-team means.
+  const std::map<int, std::string> figures_after = figures(out / "results.sqlite");
+  ASSERT_EQ(figures_after.size(), 4u);
+  for (const auto& [idx, text] : figures_after) {
+    const auto f = nlohmann::json::parse(text, nullptr, false);
+    ASSERT_FALSE(f.is_discarded()) << "game " << idx << ": '" << text << "'";
+    EXPECT_GT(f["a"]["kicks"].get<double>(), 0) << idx;
+    EXPECT_NEAR(f["a"]["possession"].get<double>() + f["b"]["possession"].get<double>(), 1.0, 1e-9) << idx;
+    EXPECT_EQ(f["a"]["goals"].get<double>(), after[static_cast<std::size_t>(idx)].score_a) << idx;
+    EXPECT_EQ(f["b"]["goals"].get<double>(), after[static_cast<std::size_t>(idx)].score_b) << idx;
+  }
+  for (const auto& [idx, text] : figures_before) EXPECT_EQ(figures_after.at(idx), text) << "game " << idx;
+  EXPECT_EQ(j.at("figures").at("shots").at("a").at("n").get<int>(), 4);
+  EXPECT_GT(j.at("figures").at("kicks").at("b").at("mean").get<double>(), 0);
+  {
+    std::ifstream rep(out / "report.html");
+    std::stringstream html;
+    html << rep.rdbuf();
+    EXPECT_NE(html.str().find("id=\"figures\""), std::string::npos);
+    EXPECT_NE(html.str().find("id=\"stamina-time\""), std::string::npos);
+  }
 
   // Resuming with different parameters is refused.
   std::vector<std::string> other = args;

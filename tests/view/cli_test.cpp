@@ -97,6 +97,15 @@ TEST(ViewCommand, ServesAndStopsOnSigterm) {
   auto out = c.Get("/api/replay?path=..%2Ffixtures%2Frcg%2Fv6-text-short.rcg.gz");
   ASSERT_TRUE(out);
   EXPECT_EQ(out->status, 403);
+  // The match statistics for the player's panel (docs/stats.md), from the rcg.
+  auto stats = c.Get("/api/stats?path=rcg%2Fv6-text-short.rcg.gz");
+  ASSERT_TRUE(stats);
+  EXPECT_EQ(stats->status, 200) << stats->body;
+  EXPECT_NE(stats->body.find("\"timeline\""), std::string::npos);
+  EXPECT_NE(stats->body.find("\"possession\""), std::string::npos);
+  auto stats_out = c.Get("/api/stats?path=..%2Ffixtures%2Frcg%2Fv6-text-short.rcg.gz");
+  ASSERT_TRUE(stats_out);
+  EXPECT_EQ(stats_out->status, 403);
 
   ASSERT_EQ(kill(child.pid, SIGTERM), 0);
   int status = 0;

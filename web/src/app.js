@@ -4,9 +4,14 @@ import { decodeReplay } from './decoder.js';
 import { Camera, ReplayModel } from './model.js';
 import { Renderer } from './render.js';
 import { SHORTCUTS, actionForKey, applyAction } from './controls.js';
+import { StatsPanel } from './stats.js';
 
 /// Server API paths (src/view/server.cpp).
-export const API = Object.freeze({ list: 'api/list', replay: (path) => `api/replay?path=${encodeURIComponent(path)}` });
+export const API = Object.freeze({
+  list: 'api/list',
+  replay: (path) => `api/replay?path=${encodeURIComponent(path)}`,
+  stats: (path) => `api/stats?path=${encodeURIComponent(path)}`,
+});
 
 export class App {
   /// env: { document, window, fetch, now, raf } — injectable for tests.
@@ -31,8 +36,26 @@ export class App {
     this.lastTs = null;
     this.loadSeq = 0;
     this.firstFrameMs = null;
+    // The statistics panel (stats.js), when the page has its element.
+    this.statsPanel = new StatsPanel(doc, $('stats-panel'));
     this.buildHelp();
     this.bind();
+  }
+
+  /// Fetches the match statistics of `path` for the panel; a log without them hides it.
+  async loadStats(path, seq) {
+    let stats = null;
+    let note = '';
+    try {
+      const res = await this.env.fetch(API.stats(path));
+      if (res.ok) stats = await res.json();
+      else note = (await res.text()).trim();
+    } catch (err) {
+      note = err.message;
+    }
+    if (seq !== this.loadSeq) return;
+    this.statsPanel.setStats(stats, note);
+    if (this.model) this.statsPanel.update(this.model.frame.cycle);
   }
 
   get ui() {
@@ -164,6 +187,8 @@ export class App {
     this.el.canvas.dataset.ready = '0';
     try {
       const t0 = this.env.now();
+      this.statsPanel.setStats(null);
+      const statsLoad = this.loadStats(path, seq); // beside the replay, not before it
       const res = await this.fetchOk(API.replay(path));
       const bytes = await res.arrayBuffer();
       const t1 = this.env.now();
@@ -175,6 +200,7 @@ export class App {
       // How long the last load took (ms): server (+ conversion) and transfer, decoding.
       this.loadTimings = { fetch: t1 - t0, decode: t2 - t1, bytes: bytes.byteLength };
       this.setStatus(`${path} — ${replay.frames.length} frames`);
+      await statsLoad;
       return this.model;
     } catch (err) {
       if (seq === this.loadSeq) {
@@ -238,6 +264,7 @@ export class App {
     e.optTrail.checked = this.renderer.options.trail;
     e.optDecision.checked = this.renderer.options.decision;
     e.optFollow.checked = this.camera.follow;
+    this.statsPanel.update(m.frame.cycle);
   }
 
   /// One animation frame: advance the clock, draw when something changed.

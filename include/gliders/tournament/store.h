@@ -25,6 +25,7 @@ struct GameRecord {
   std::string rcg, rcl;
   bool ok = false;
   std::string reason;  ///< why it failed (empty when ok)
+  std::string stats;   ///< the game's figures per team, JSON (figures.h); empty when none
   int goal_diff() const { return score_a - score_b; }
 };
 

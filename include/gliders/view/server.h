@@ -64,6 +64,9 @@ struct ServerOptions {
   int port = 8080;      ///< 0 picks a free port
   int max_depth = 6;    ///< directory levels searched below root
   ConversionInputs conversion_inputs;  ///< part of the cache key of each rcg (none when unset)
+  /// The match statistics of an rcg log as JSON text (docs/stats.md), behind /api/stats;
+  /// computed once per log version and kept in memory. Unset: /api/stats answers 404.
+  std::function<Result<std::string>(const fs::path& rcg)> stats;
 };
 
 /// The HTTP server. Routes:
@@ -71,6 +74,7 @@ struct ServerOptions {
 ///   GET /src/*, /css/*       → the player's modules and style sheets
 ///   GET /api/list            → {"root": name, "logs": [{"path","kind":"replay"|"rcg","bytes"}]}
 ///   GET /api/replay?path=REL → the replay bytes (rcg converted and cached first)
+///   GET /api/stats?path=REL  → the match statistics JSON of an rcg log (404 for a replay)
 ///   GET /reports, /report/REL → tournament reports and their replay links (reports.h)
 /// Bad paths get 403, missing files 404, failed conversions 500 with a text body.
 class Server {

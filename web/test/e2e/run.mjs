@@ -206,6 +206,36 @@ async function checkDecisionOverlay(page, work) {
   }
 }
 
+/// The statistics panel (src/stats.js) against the figures the server computed (api/stats).
+async function checkStatsPanel(page, base, path, cycle) {
+  const res = await fetch(`${base}api/stats?path=${encodeURIComponent(path)}`);
+  check(`${path}: api/stats answers`, res.ok, `status ${res.status}`);
+  if (!res.ok) return;
+  const stats = await res.json();
+  await page.waitForFunction((c) => {
+    const p = document.getElementById('stats-panel');
+    return p && p.dataset.ready === '1' && p.dataset.cycle === String(c);
+  }, cycle, { timeout: 10000 }).catch(() => {});
+  const p = await page.evaluate(() => {
+    const el = document.getElementById('stats-panel');
+    const r = el.getBoundingClientRect();
+    return { hidden: el.hidden, w: r.width, h: r.height, rows: el.querySelectorAll('tbody tr').length, ...el.dataset,
+      curve: el.querySelector('polyline.l') ? el.querySelector('polyline.l').getAttribute('points').split(' ').length : 0 };
+  });
+  check('stats panel is shown', !p.hidden && p.w > 100 && p.h > 100 && p.rows === 6, `hidden ${p.hidden}, ${p.w}x${p.h}, ${p.rows} rows`);
+  check('stats panel follows the cycle', p.cycle === String(cycle), `panel ${p.cycle}, page ${cycle}`);
+  const passesL = stats.passes.filter((e) => e.side === 'l' && e.cycle <= cycle).length;
+  const shotsL = stats.shots.filter((e) => e.side === 'l' && e.cycle <= cycle).length;
+  check('stats panel: passes and shots up to the cycle', p.passesL === String(passesL) && p.shotsL === String(shotsL),
+    `panel ${p.passesL} passes ${p.shotsL} shots, server ${passesL} / ${shotsL}`);
+  check('stats panel: shots at the end are the server\'s', p.endShotsL === String(stats.sides.l.shots) && p.endShotsR === String(stats.sides.r.shots),
+    `panel ${p.endShotsL}:${p.endShotsR}, server ${stats.sides.l.shots}:${stats.sides.r.shots}`);
+  const poss = Number(p.possessionL);
+  check('stats panel: plausible numbers (possession share, helios shoots, stamina curve)',
+    poss > 0.1 && poss < 0.9 && stats.sides.l.shots + stats.sides.r.shots > 0 && p.curve > 10,
+    `possession ${p.possessionL}, shots ${stats.sides.l.shots}+${stats.sides.r.shots}, ${p.curve} curve points`);
+}
+
 async function main() {
   const logs = fixtureLogs().filter((p) => p.includes(ONLY));
   if (!existsSync(BIN)) throw new Error(`GLIDERS_BIN ${BIN} does not exist`);
@@ -314,6 +344,7 @@ async function main() {
       await page.$eval('#seek', (el, v) => { el.value = String(v); el.dispatchEvent(new Event('input', { bubbles: true })); }, late);
       await page.waitForFunction((v) => Number(document.getElementById('field').dataset.frame) === v, late, { timeout: 5000 });
       await checkFrame(page, 'seek late', replay, late);
+      await checkStatsPanel(page, server.base, full, replay.frames[late].cycle);
       mkdirSync(dirname(SHOT), { recursive: true });
       await page.screenshot({ path: SHOT });
       console.log(`screenshot: ${SHOT}`);
