@@ -110,6 +110,11 @@ export class App {
     opt(e.optTrail, 'trail');
     opt(e.optDecision, 'decision');
     e.optFollow.addEventListener('change', () => { if (e.optFollow.checked !== this.camera.follow) this.act('follow'); });
+    // The statistics panel can be put away (it covers a corner of the field).
+    const optStats = this.doc.getElementById('opt-stats');
+    if (optStats && this.statsPanel.root) {
+      optStats.addEventListener('change', () => { this.statsPanel.root.classList.toggle('off', !optStats.checked); });
+    }
     e.select.addEventListener('change', () => { if (e.select.value) this.load(e.select.value); });
     this.doc.addEventListener('keydown', (ev) => {
       const action = actionForKey(ev);

@@ -8,6 +8,8 @@ import { readFileSync } from 'node:fs';
 import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { StatsPanel, lastAtOrBefore, staminaPoints, statsAt } from '../src/stats.js';
+import { App, API } from '../src/app.js';
+import { encodeReplay, syntheticFrames } from './encode.js';
 
 const here = dirname(fileURLToPath(import.meta.url));
 const cpp = JSON.parse(readFileSync(join(here, 'fixtures', 'stats-json-short.json'), 'utf8'));
@@ -88,5 +90,43 @@ describe('StatsPanel', () => {
     expect(root.hidden).toBe(true);
     expect(root.dataset.note).toBe('no statistics');
     panel.update(10); // no stats: nothing to do, no error
+  });
+});
+
+describe('App with the statistics panel', () => {
+  it('fetches the figures beside the replay, follows the cycle, and the box hides the panel', async () => {
+    const html = readFileSync(join(here, '..', 'index.html'), 'utf8');
+    document.body.innerHTML = html.slice(html.indexOf('<body>') + 6, html.indexOf('</body>')).replace(/<script[^>]*><\/script>/, '');
+    // jsdom has no 2D canvas: every drawing call goes nowhere.
+    HTMLCanvasElement.prototype.getContext = function () {
+      return new Proxy({}, {
+        get: (t, k) => (k in t ? t[k] : k === 'measureText' ? () => ({ width: 10 }) : () => {}),
+        set: (t, k, v) => { t[k] = v; return true; },
+      });
+    };
+    const frames = syntheticFrames(60, { kickOffs: [0] });
+    const bytes = encodeReplay({ frames, teams: { l: 'HELIOS_L', r: 'HELIOS_R' } });
+    const requests = [];
+    const fetch = async (url) => {
+      requests.push(url);
+      if (url === API.replay('rcg/a.rcg.gz')) return new Response(bytes, { status: 200 });
+      if (url === API.stats('rcg/a.rcg.gz')) return new Response(JSON.stringify(cpp), { status: 200 });
+      return new Response('not found', { status: 404 });
+    };
+    const app = new App({ document, window, fetch, now: () => 0, raf: () => {} });
+    expect(await app.load('rcg/a.rcg.gz')).not.toBeNull();
+    expect(requests).toContain('api/stats?path=rcg%2Fa.rcg.gz');
+    app.frame(0);
+    const panel = document.getElementById('stats-panel');
+    expect(panel.hidden).toBe(false);
+    expect(panel.dataset.cycle).toBe(String(app.model.frame.cycle));
+    expect(panel.dataset.endShotsR).toBe(String(cpp.sides.r.shots));
+    const box = document.getElementById('opt-stats');
+    box.checked = false;
+    box.dispatchEvent(new Event('change'));
+    expect(panel.classList.contains('off')).toBe(true);
+    // A log without figures (a replay file) hides the panel.
+    expect(await app.load('b.glr')).toBeNull(); // the stub has no such replay either
+    expect(panel.hidden).toBe(true);
   });
 });
