@@ -10,3 +10,12 @@ target_link_libraries(app_player_debug_e2e_test PRIVATE gliders_log SQLite::SQLi
 target_compile_definitions(app_player_debug_e2e_test PRIVATE GLIDERS_BIN="$<TARGET_FILE:gliders>")
 add_dependencies(app_player_debug_e2e_test gliders)
 gtest_discover_tests(app_player_debug_e2e_test PROPERTIES LABELS e2e TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
+# `gliders stats` (docs/stats.md) and scripts/vs-helios without the reference software.
+add_executable(app_stats_cli_test stats_cli_test.cpp)
+target_link_libraries(app_stats_cli_test PRIVATE gliders_log nlohmann_json::nlohmann_json GTest::gtest_main
+                      gliders_warnings)
+target_compile_definitions(app_stats_cli_test PRIVATE GLIDERS_BIN="$<TARGET_FILE:gliders>"
+                           GLIDERS_FIXTURES="${GLIDERS_FIXTURES}" GLIDERS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(app_stats_cli_test gliders)
+gtest_discover_tests(app_stats_cli_test PROPERTIES LABELS e2e TIMEOUT 120 DISCOVERY_TIMEOUT 60)
