@@ -262,15 +262,12 @@ bool is_key_figure(const std::string& name) {
   return false;
 }
 
-std::string figures_html(const ReportData& d, bool tables) {
+// The per-team means with their CIs: shown next to the goal difference.
+std::string figures_tables_html(const ReportData& d) {
   const auto means = figure_means(d.games);
-  const SliceCurves curves = slice_curves(d.games);
-  if (curves.games == 0)
-    return tables ? "<p id=\"no-figures\">No match figures yet (they come from the games' rcg logs).</p>\n" : "";
+  const int games = means.empty() ? 0 : means.front().a.n;
+  if (games == 0) return "<p id=\"no-figures\">No match figures yet (they come from the games' rcg logs).</p>\n";
   const std::string a = html_escape(param(d, "team_a")), b = html_escape(param(d, "team_b"));
-  std::string h = fmt::format(
-      "<p>Per game, mean with its 95% confidence interval over {} game{} (docs/stats.md defines each figure).</p>\n",
-      curves.games, curves.games == 1 ? "" : "s");
   const auto table = [&](bool key) {
     std::string t = fmt::format("<table class=\"figures\" id=\"{}\">\n<thead><tr><th>figure</th><th>A: {}</th><th>B: {}</th>"
                                 "</tr></thead>\n<tbody>\n",
@@ -282,11 +279,16 @@ std::string figures_html(const ReportData& d, bool tables) {
     }
     return t + "</tbody>\n</table>\n";
   };
-  if (tables) {
-    h += table(true);
-    return h + "<details><summary>all figures</summary>\n" + table(false) + "</details>\n";
-  }
-  h.clear();
+  return fmt::format(
+             "<p>Per game, mean with its 95% confidence interval over {} game{} (docs/stats.md defines each figure).</p>\n",
+             games, games == 1 ? "" : "s") +
+         table(true) + "<details><summary>all figures</summary>\n" + table(false) + "</details>\n";
+}
+
+// Possession and stamina over the games and over match time.
+std::string figures_plots_html(const ReportData& d) {
+  const SliceCurves curves = slice_curves(d.games);
+  if (curves.games == 0) return "";
   const auto poss = per_game(d.games, "possession");
   const auto stam = per_game(d.games, "stamina_end_mean");
   Series pa{"A possession", "team-a", {}}, sa{"A", "team-a", {}}, sb{"B", "team-b", {}};
@@ -297,8 +299,8 @@ std::string figures_html(const ReportData& d, bool tables) {
   }
   const std::string first = poss.empty() ? "" : fmt::format("game {}", poss.front().index);
   const std::string last = poss.empty() ? "" : fmt::format("game {}", poss.back().index);
-  h += "<h2>Possession over the games (team A's share)</h2>\n" +
-       lines_svg("possession-games", "team A's possession share per game", {pa}, 0, 1, 0.5, first, last, "games");
+  std::string h = "<h2>Possession over the games (team A's share)</h2>\n" +
+                  lines_svg("possession-games", "team A's possession share per game", {pa}, 0, 1, 0.5, first, last, "games");
   h += "<h2>Stamina at the end of each game (team mean)</h2>\n" +
        lines_svg("stamina-games", "mean stamina at the end of each game", {sa, sb}, 0, 8000, NAN, first, last, "games");
   h += "<h2>Stamina over match time (team mean, 10 slices per half, mean over the games)</h2>\n" +
@@ -361,14 +363,14 @@ std::string render_report(const ReportData& data, const fs::path& dir) {
       "Regenerate with <code>gliders report DIR</code>.</p>\n",
       html_escape(param(data, "seed")));
   h += summary_html(data, s);
-  h += "<h2>Match figures</h2>\n" + figures_html(data, true);
+  h += "<h2>Match figures</h2>\n" + figures_tables_html(data);
   if (gd.empty()) {
     h += "<p id=\"no-games\">No finished games yet.</p>\n";
   } else {
     h += "<h2>Goal differences</h2>\n" + histogram_svg(gd);
     h += "<h2>Running mean goal difference with its 95% confidence interval</h2>\n" + running_mean_svg(gd);
   }
-  h += figures_html(data, false);
+  h += figures_plots_html(data);
   h += "<h2>Games</h2>\n" + games_table_html(data.games, dir);
   h += "</body>\n</html>\n";
   return h;
