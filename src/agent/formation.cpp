@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <limits>
 #include <sstream>
@@ -23,6 +24,8 @@ std::string type_from_name(const std::string& name) {
   if (name.find("Half") != std::string::npos) return "MF";
   return "FW";
 }
+
+std::string side_from_symmetry(int symmetry) { return symmetry == 0 ? "C" : symmetry < 0 ? "L" : "R"; }
 
 std::vector<std::string> split(std::string_view s, char sep) {
   std::vector<std::string> out;
@@ -78,6 +81,8 @@ struct Lines {
 
 Result<Formation> parse_csv(const Lines& L, std::string_view where) {
   auto roles = Formation::default_roles();
+  FormationMeta meta;
+  meta.format = FormationFormat::Csv;
   std::vector<FormationSample> samples;
   bool in_data = false;
   for (const auto& [line, off] : L.lines) {
@@ -94,6 +99,8 @@ Result<Formation> parse_csv(const Lines& L, std::string_view where) {
         for (int i = 0; i < 11; ++i)
           if (!to_int(f[static_cast<std::size_t>(i) + 1], roles[static_cast<std::size_t>(i)].symmetry))
             return fail(std::string(where), off, "bad symmetry number");
+      } else if (f[0] == "Marker" || f[0] == "SetplayMarker") {
+        (f[0] == "Marker" ? meta.csv_marker : meta.csv_setplay_marker) = line.substr(f[0].size());
       } else if (f[0] == "SampleData") {
         in_data = true;
       } else if (f[0] == "Method") {
@@ -113,9 +120,13 @@ Result<Formation> parse_csv(const Lines& L, std::string_view where) {
     samples.push_back(s);
   }
   if (samples.empty()) return fail(std::string(where), 0, "no samples");
-  for (auto& r : roles)
+  for (auto& r : roles) {
     if (r.type.empty()) r.type = type_from_name(r.name);
-  return Formation::from_samples(std::move(samples), roles);
+    r.side = side_from_symmetry(r.symmetry);
+  }
+  auto f = Formation::from_samples(std::move(samples), roles);
+  if (f) f->set_meta(std::move(meta));
+  return f;
 }
 
 Result<Formation> parse_text(const Lines& L, std::string_view where) {
@@ -139,12 +150,16 @@ Result<Formation> parse_text(const Lines& L, std::string_view where) {
         return fail(std::string(where), lines[i].second, "expected 'unum role x y'");
       pos[static_cast<std::size_t>(u - 1)] = {x, y};
       seen[static_cast<std::size_t>(u - 1)] = true;
-      roles[static_cast<std::size_t>(u - 1)].name = w[1];
-      roles[static_cast<std::size_t>(u - 1)].type = type_from_name(w[1]);
+      roles[static_cast<std::size_t>(u - 1)] = {w[1], type_from_name(w[1]), 0, "C"};
     }
     for (bool b : seen)
       if (!b) return fail(std::string(where), 0, "static formation lacks a player");
-    return Formation::from_positions(pos, roles);
+    Formation f = Formation::from_positions(pos, roles);
+    FormationMeta meta;
+    meta.format = FormationFormat::Static;
+    meta.static_method = true;
+    f.set_meta(std::move(meta));
+    return f;
   }
   std::vector<FormationSample> samples;
   for (; i < lines.size(); ++i) {
@@ -157,7 +172,7 @@ Result<Formation> parse_text(const Lines& L, std::string_view where) {
         int u = 0, sym = 0;
         if (r.size() < 3 || !to_int(r[0], u) || u < 1 || u > 11 || !to_int(r[2], sym))
           return fail(std::string(where), lines[i].second, "expected 'unum role symmetry'");
-        roles[static_cast<std::size_t>(u - 1)] = {r[1], type_from_name(r[1]), sym};
+        roles[static_cast<std::size_t>(u - 1)] = {r[1], type_from_name(r[1]), sym, side_from_symmetry(sym)};
       }
       continue;
     }
@@ -187,7 +202,13 @@ Result<Formation> parse_text(const Lines& L, std::string_view where) {
     return fail(std::string(where), off, "unexpected line '" + lines[i].first + "'");
   }
   if (samples.empty()) return fail(std::string(where), 0, "no samples");
-  return Formation::from_samples(std::move(samples), roles);
+  auto f = Formation::from_samples(std::move(samples), roles);
+  if (f) {
+    FormationMeta meta;
+    meta.format = FormationFormat::TextV2;
+    f->set_meta(std::move(meta));
+  }
+  return f;
 }
 
 // helios-base / librcsc 2023+ JSON form: {"method": "DelaunayTriangulation", "role": [{"number",
@@ -224,14 +245,22 @@ Result<Formation> parse_json(std::string_view text, std::string_view where) {
     if (name == r.end() || !name->is_string()) return bad(at + "/name", "missing role name");
     if (type == r.end() || !type->is_string()) return bad(at + "/type", "missing role type");
     const std::string t = type->get<std::string>();
-    if (t != "G" && t != "DF" && t != "MF" && t != "FW") return bad(at + "/type", "role type must be G, DF, MF or FW, not '" + t + "'");
+    // librcsc writes "Unknown" for the roles of a static formation, where types mean nothing.
+    if (t != "G" && t != "DF" && t != "MF" && t != "FW" && !(t == "Unknown" && m == "Static"))
+      return bad(at + "/type", "role type must be G, DF, MF or FW, not '" + t + "'");
     if (pair == r.end() || !pair->is_number_integer()) return bad(at + "/pair", "missing integer pair");
     const int sym = pair->get<int>();
     if (sym < -1 || sym > 11) return bad(at + "/pair", "pair must be -1..11");
     const auto u = static_cast<std::size_t>(unum - 1);
     if (role_seen[u]) return bad(at + "/number", "role " + std::to_string(unum) + " given twice");
     role_seen[u] = true;
-    roles[u] = {name->get<std::string>(), t, sym};
+    // librcsc's own rule when the file has no side: the lower number of a pair is on the left
+    std::string side = sym == 0 ? "C" : unum < sym ? "L" : "R";
+    if (const auto s = r.find("side"); s != r.end()) {
+      if (!s->is_string() || (*s != "C" && *s != "L" && *s != "R")) return bad(at + "/side", "side must be C, L or R");
+      side = s->get<std::string>();
+    }
+    roles[u] = {name->get<std::string>(), t, sym, side};
   }
   for (std::size_t u = 0; u < 11; ++u)
     if (!role_seen[u]) return bad("/role", "no role for player " + std::to_string(u + 1));
@@ -259,8 +288,21 @@ Result<Formation> parse_json(std::string_view text, std::string_view where) {
       if (auto ok = point(d, std::to_string(u + 1), at, s.players[u]); !ok) return tl::unexpected(ok.error());
     samples.push_back(s);
   }
-  if (m == "Static") return Formation::from_positions(samples.front().players, roles);
-  return Formation::from_samples(std::move(samples), roles);
+  FormationMeta meta;
+  meta.format = FormationFormat::Json;
+  meta.static_method = m == "Static";
+  if (const auto v = doc.find("version"); v != doc.end()) {
+    if (!v->is_string()) return bad("/version", "version must be a string");
+    meta.version = v->get<std::string>();
+  }
+  if (m == "Static") {
+    Formation f = Formation::from_positions(samples.front().players, roles, samples.front().ball);
+    f.set_meta(std::move(meta));
+    return f;
+  }
+  auto f = Formation::from_samples(std::move(samples), roles);
+  if (f) f->set_meta(std::move(meta));
+  return f;
 }
 
 /// Nearest point to p on triangle (a, b, c) and whether p is inside.
@@ -276,10 +318,10 @@ Vec2 nearest_on_triangle(Vec2 p, Vec2 a, Vec2 b, Vec2 c) {
 }  // namespace
 
 std::array<FormationRole, 11> Formation::default_roles() {
-  return {{{"Goalie", "G", 0}, {"CenterBack", "DF", -1}, {"CenterBack", "DF", 2},
-           {"SideBack", "DF", -1}, {"SideBack", "DF", 4}, {"DefensiveHalf", "MF", 0},
-           {"OffensiveHalf", "MF", -1}, {"OffensiveHalf", "MF", 7}, {"SideForward", "FW", -1},
-           {"SideForward", "FW", 9}, {"CenterForward", "FW", 0}}};
+  return {{{"Goalie", "G", 0, "C"}, {"CenterBack", "DF", -1, "L"}, {"CenterBack", "DF", 2, "R"},
+           {"SideBack", "DF", -1, "L"}, {"SideBack", "DF", 4, "R"}, {"DefensiveHalf", "MF", 0, "C"},
+           {"OffensiveHalf", "MF", -1, "L"}, {"OffensiveHalf", "MF", 7, "R"}, {"SideForward", "FW", -1, "L"},
+           {"SideForward", "FW", 9, "R"}, {"CenterForward", "FW", 0, "C"}}};
 }
 
 Result<Formation> Formation::from_samples(std::vector<FormationSample> samples,
@@ -289,15 +331,19 @@ Result<Formation> Formation::from_samples(std::vector<FormationSample> samples,
   f.roles_ = std::move(roles);
   f.samples_ = std::move(samples);
   for (const auto& s : f.samples_) f.sites_.push_back(s.ball);
-  if (f.samples_.size() >= 3) f.triangles_ = delaunay_triangles(f.sites_);
+  // Ties resolved by a stated rule, so that the editor's JavaScript finds the same triangles.
+  if (f.samples_.size() >= 3) f.triangles_ = canonical_delaunay_triangles(f.sites_);
   return f;
 }
 
-Formation Formation::from_positions(const std::array<Vec2, 11>& positions, std::array<FormationRole, 11> roles) {
+Formation Formation::from_positions(const std::array<Vec2, 11>& positions, std::array<FormationRole, 11> roles,
+                                    Vec2 ball) {
   Formation f;
   f.roles_ = std::move(roles);
-  f.samples_.push_back({{0.0, 0.0}, positions});
-  f.sites_.push_back({0.0, 0.0});
+  f.samples_.push_back({ball, positions});
+  f.sites_.push_back(ball);
+  f.meta_.static_method = true;
+  f.meta_.format = FormationFormat::Static;
   return f;
 }
 
@@ -320,6 +366,54 @@ Result<Formation> Formation::load(const std::string& path) {
   return parse(ss.str(), path);
 }
 
+namespace {
+
+// Shortest text that reads back as the same double; "-0" is written as "0".
+std::string number(double v) {
+  if (v == 0.0) return "0";
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
+}
+
+}  // namespace
+
+const char* format_name(FormationFormat f) {
+  switch (f) {
+    case FormationFormat::Csv: return "csv";
+    case FormationFormat::TextV2: return "v2";
+    case FormationFormat::Static: return "static";
+    case FormationFormat::Json: return "json";
+  }
+  return "csv";
+}
+
+int Formation::pair_of(int unum) const {
+  const int u = std::clamp(unum, 1, 11);
+  const int sym = roles_[static_cast<std::size_t>(u - 1)].symmetry;
+  if (meta_.format == FormationFormat::Json) return sym > 0 && sym <= 11 && sym != u ? sym : 0;
+  if (sym > 0 && sym <= 11 && sym != u) return sym;
+  if (sym == -1)  // the original of a pair: its partner names it
+    for (int v = 1; v <= 11; ++v)
+      if (v != u && roles_[static_cast<std::size_t>(v - 1)].symmetry == u) return v;
+  return 0;
+}
+
+void Formation::convert_to(FormationFormat to) {
+  const bool was_json = meta_.format == FormationFormat::Json, is_json = to == FormationFormat::Json;
+  if (was_json != is_json) {
+    std::array<int, 11> pairs{};
+    for (int u = 1; u <= 11; ++u) pairs[static_cast<std::size_t>(u - 1)] = pair_of(u);
+    for (int u = 1; u <= 11; ++u) {
+      const int p = pairs[static_cast<std::size_t>(u - 1)];
+      auto& r = roles_[static_cast<std::size_t>(u - 1)];
+      r.symmetry = is_json || p == 0 ? p : u < p ? -1 : p;
+      if (!is_json) r.side = side_from_symmetry(r.symmetry);  // CSV and v2 keep no side of their own
+    }
+  }
+  meta_.format = to;
+}
+
 std::string Formation::to_csv() const {
   std::ostringstream o;
   o << "Method,DelaunayTriangulation\nRoleNumber";
@@ -330,24 +424,89 @@ std::string Formation::to_csv() const {
   for (const auto& r : roles_) o << ',' << r.type;
   o << "\nSymmetryNumber";
   for (const auto& r : roles_) o << ',' << r.symmetry;
+  // librcsc's reader needs both marker lines; agent2d's default marks nobody.
+  const std::string no_marks = ",0,0,0,0,0,0,0,0,0,0,0";
+  o << "\nMarker" << (meta_.csv_marker.empty() ? no_marks : meta_.csv_marker);
+  o << "\nSetplayMarker" << (meta_.csv_setplay_marker.empty() ? no_marks : meta_.csv_setplay_marker);
   o << "\nSampleData\nSize," << samples_.size() << "\nidx,ballX,ballY";
   for (int i = 1; i <= 11; ++i) o << ',' << i << "X," << i << 'Y';
   o << '\n';
-  const auto num = [](double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2f", std::round(v * 100.0) / 100.0 + 0.0);
-    std::string s(buf);
-    while (s.back() == '0') s.pop_back();
-    if (s.back() == '.') s.pop_back();
-    if (s == "-0") s = "0";
-    return s;
-  };
   for (std::size_t k = 0; k < samples_.size(); ++k) {
-    o << k << ',' << num(samples_[k].ball.x) << ',' << num(samples_[k].ball.y);
-    for (const auto& p : samples_[k].players) o << ',' << num(p.x) << ',' << num(p.y);
+    o << k << ',' << number(samples_[k].ball.x) << ',' << number(samples_[k].ball.y);
+    for (const auto& p : samples_[k].players) o << ',' << number(p.x) << ',' << number(p.y);
     o << '\n';
   }
   return o.str();
+}
+
+std::string Formation::to_text_v2() const {
+  std::ostringstream o;
+  o << "Formation DelaunayTriangulation 2\nBegin Roles\n";
+  for (int u = 1; u <= 11; ++u) {
+    const auto& r = roles_[static_cast<std::size_t>(u - 1)];
+    o << u << ' ' << r.name << ' ' << r.symmetry << '\n';
+  }
+  o << "End Roles\nBegin Samples 2 " << samples_.size() << '\n';
+  for (std::size_t k = 0; k < samples_.size(); ++k) {
+    o << "----- " << k << " -----\nBall " << number(samples_[k].ball.x) << ' ' << number(samples_[k].ball.y) << '\n';
+    for (std::size_t u = 0; u < 11; ++u)
+      o << u + 1 << ' ' << number(samples_[k].players[u].x) << ' ' << number(samples_[k].players[u].y) << '\n';
+  }
+  o << "End Samples\n";
+  return o.str();
+}
+
+std::string Formation::to_static_text() const {
+  std::ostringstream o;
+  o << "Formation Static\n";
+  for (std::size_t u = 0; u < 11; ++u)
+    o << u + 1 << ' ' << roles_[u].name << ' ' << number(samples_[0].players[u].x) << ' '
+      << number(samples_[0].players[u].y) << '\n';
+  return o.str();
+}
+
+std::string Formation::to_json() const {
+  using nlohmann::ordered_json;
+  ordered_json doc;
+  if (meta_.version) doc["version"] = *meta_.version;
+  doc["method"] = meta_.static_method ? "Static" : "DelaunayTriangulation";
+  doc["role"] = ordered_json::array();
+  for (int u = 1; u <= 11; ++u) {
+    const auto& r = roles_[static_cast<std::size_t>(u - 1)];
+    ordered_json role;
+    role["number"] = u;
+    role["name"] = r.name;
+    role["type"] = r.type;
+    role["side"] = r.side.empty() ? "C" : r.side;
+    role["pair"] = r.symmetry;
+    doc["role"].push_back(std::move(role));
+  }
+  doc["data"] = ordered_json::array();
+  const auto xy = [](Vec2 p) {
+    ordered_json j;
+    j["x"] = p.x;
+    j["y"] = p.y;
+    return j;
+  };
+  const std::size_t n = meta_.static_method ? 1 : samples_.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    ordered_json d;
+    d["index"] = k;
+    d["ball"] = xy(samples_[k].ball);
+    for (std::size_t u = 0; u < 11; ++u) d[std::to_string(u + 1)] = xy(samples_[k].players[u]);
+    doc["data"].push_back(std::move(d));
+  }
+  return doc.dump(2) + "\n";
+}
+
+std::string Formation::serialize() const {
+  switch (meta_.format) {
+    case FormationFormat::TextV2: return to_text_v2();
+    case FormationFormat::Static: return to_static_text();
+    case FormationFormat::Json: return to_json();
+    case FormationFormat::Csv: break;
+  }
+  return to_csv();
 }
 
 std::array<Vec2, 11> Formation::positions(Vec2 ball) const {
@@ -451,6 +610,9 @@ FormationSet FormationSet::builtin() {
 
 Result<FormationSet> FormationSet::load(const std::string& dir) {
   FormationSet f = builtin();
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) return fail(dir, 0, "formation directory not found");
+  int found = 0;
   const std::pair<const char*, Formation*> files[] = {
       {"normal", &f.normal}, {"offense", &f.offense}, {"defense", &f.defense},
       {"setplay-our", &f.setplay_ours}, {"setplay-opp", &f.setplay_theirs},
@@ -462,7 +624,10 @@ Result<FormationSet> FormationSet::load(const std::string& dir) {
     auto r = Formation::load(path);
     if (!r) return tl::unexpected(r.error());
     *slot = std::move(*r);
+    ++found;
   }
+  if (found == 0)
+    return fail(dir, 0, "no formation file (normal.conf, offense.conf, defense.conf, setplay-our.conf, setplay-opp.conf, before-kick-off.conf)");
   return f;
 }
 

@@ -204,5 +204,38 @@ RC_GTEST_PROP(VoronoiProp, CellsEdgesAndVerticesAreNearestRegions, ()) {
   }
 }
 
+
+// ------------------------------------------------------------------ canonical ties
+
+TEST(CanonicalDelaunay, CocircularSitesFanFromTheLargestX) {
+  // Twelve lattice points on the circle of radius 5 m: one cell, a fan of ten triangles from
+  // (5, 0), the site with the largest x.
+  std::vector<Vec2> sites;
+  for (int x = -5; x <= 5; ++x)
+    for (int y = -5; y <= 5; ++y)
+      if (x * x + y * y == 25) sites.push_back({static_cast<double>(x), static_cast<double>(y)});
+  ASSERT_EQ(sites.size(), 12u);
+  const auto tris = canonical_delaunay_triangles(sites);
+  ASSERT_EQ(tris.size(), 10u);
+  const int apex = static_cast<int>(std::find(sites.begin(), sites.end(), Vec2{5, 0}) - sites.begin());
+  double area = 0.0;
+  for (const auto& t : tris) {
+    EXPECT_NE(std::find(t.begin(), t.end(), apex), t.end());
+    const Triangle tri(sites[static_cast<std::size_t>(t[0])], sites[static_cast<std::size_t>(t[1])], sites[static_cast<std::size_t>(t[2])]);
+    EXPECT_GT(tri.signed_area(), 0.0);
+    area += tri.signed_area();
+  }
+  EXPECT_NEAR(area, ConvexPolygon::hull(sites).area(), 1e-9);
+  // On a square with equal x the larger y breaks the tie: the diagonal from (1, 1).
+  const std::vector<Vec2> square{{0, 0}, {1, 0}, {0, 1}, {1, 1}};
+  for (const auto& t : canonical_delaunay_triangles(square)) EXPECT_NE(std::find(t.begin(), t.end(), 3), t.end());
+}
+
+TEST(CanonicalDelaunay, RepeatedSiteKeepsTheFirst) {
+  const std::vector<Vec2> sites{{0, 0}, {10, 0}, {0, 10}, {10, 0.0001}, {10, 10.2}};
+  for (const auto& t : canonical_delaunay_triangles(sites)) EXPECT_EQ(std::find(t.begin(), t.end(), 3), t.end());
+  EXPECT_EQ(canonical_delaunay_triangles(sites).size(), 2u);
+}
+
 }  // namespace
 }  // namespace gliders

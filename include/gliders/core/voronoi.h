@@ -51,6 +51,16 @@ Voronoi voronoi(std::span<const Vec2> sites, const Rect& clip, double scale = kV
 std::vector<std::array<int, 3>> delaunay_triangles(std::span<const Vec2> sites,
                                                    double scale = kVoronoiDefaultScale);
 
+/// The Delaunay triangulation with its ties resolved by a rule that another implementation can
+/// follow exactly (the formation editor's JavaScript does, web/src/formation/delaunay.js):
+/// sites that repeat an earlier one after snapping are left out (the first one counts), and the
+/// triangles of sites on one common circle (a cell with four or more cocircular sites, decided
+/// exactly on the snapped grid) are a fan from the cell's site with the largest x, then the
+/// largest y. That is what Boost's sweep gives on every formation file we have; where it already
+/// does, Boost's own triangles (and their order) are kept. Positive signed area, like above.
+std::vector<std::array<int, 3>> canonical_delaunay_triangles(std::span<const Vec2> sites,
+                                                             double scale = kVoronoiDefaultScale);
+
 /// Index into `triangles` of the first triangle containing p (boundary included), or -1.
 int find_triangle(std::span<const Vec2> sites, std::span<const std::array<int, 3>> triangles, Vec2 p);
 
