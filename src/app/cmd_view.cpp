@@ -12,6 +12,7 @@
 #include "commands.h"
 #include "gliders/log/decision_log.h"
 #include "gliders/log/replay.h"
+#include "gliders/view/formations.h"
 #include "gliders/view/reports.h"
 #include "gliders/view/server.h"
 
@@ -41,6 +42,7 @@ Run add_view(CLI::App& app) {
     std::string cache;
     std::string web;
     int depth = 6;
+    std::string formations;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("view", "Serve the HTML5 log player for the replays and rcg logs in DIR");
@@ -53,6 +55,10 @@ Run add_view(CLI::App& app) {
   sub->add_option("--cache", opt->cache,
                   "Directory for replays converted from rcg logs (default $XDG_CACHE_HOME/gliders/view)");
   sub->add_option("--web", opt->web, "Directory of the player's files (default: found automatically)");
+  sub->add_option("--formations", opt->formations,
+                  "The team's formation directory, shown and saved by the editor at /formation beside those below "
+                  "DIR (default $GLIDERS_FORMATIONS_DIR, else team/formations of the repository or install)")
+      ->check(CLI::ExistingDirectory);
   sub->add_option("--depth", opt->depth, "Directory levels searched below DIR")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
@@ -68,6 +74,9 @@ Run add_view(CLI::App& app) {
     std::error_code ec;
     o.web_dir = opt->web.empty() ? view::default_web_dir(std::filesystem::read_symlink("/proc/self/exe", ec))
                                  : std::filesystem::path(opt->web);
+    o.formations_dir = opt->formations.empty()
+                           ? view::default_formations_dir(std::filesystem::read_symlink("/proc/self/exe", ec))
+                           : std::filesystem::path(opt->formations);
 
     // Block SIGINT/SIGTERM in every thread (the server's workers inherit the mask); one watcher
     // thread waits for them and stops the server, since stop() is not async-signal-safe.
@@ -86,6 +95,8 @@ Run add_view(CLI::App& app) {
     fmt::print("gliders view: serving {} at http://{}:{}/ (player files {}, cache {})\n",
                std::filesystem::weakly_canonical(o.root, ec).string(), o.host, *port, o.web_dir.string(),
                o.cache_dir.string());
+    fmt::print("gliders view: formation editor at http://{}:{}/formation (team formations {})\n", o.host, *port,
+               o.formations_dir.string());
     if (auto reports = view::list_reports(o.root, o.max_depth, o.cache_dir); reports && !reports->empty())
       fmt::print("gliders view: {} tournament report(s) at http://{}:{}/reports\n", reports->size(), o.host, *port);
     std::fflush(stdout);

@@ -9,6 +9,7 @@
 #include <thread>
 
 #include "gliders/view/server.h"
+#include "formation_routes.h"
 #include "report_routes.h"
 
 namespace gliders::view {
@@ -95,6 +96,8 @@ struct Server::Impl {
 
   void setup_routes() {
     add_report_routes(http, options);  // /reports, /report/... (reports.h)
+    add_formation_routes(http, options);  // /api/formation... (formations.h)
+    http.Get("/formation", [this](const httplib::Request&, httplib::Response& res) { serve_static("formation.html", res); });
     http.Get("/", [this](const httplib::Request&, httplib::Response& res) { serve_static("index.html", res); });
     http.Get("/index.html", [this](const httplib::Request&, httplib::Response& res) { serve_static("index.html", res); });
     http.Get(R"(/((?:src|css)/.+))", [this](const httplib::Request& req, httplib::Response& res) {

@@ -64,6 +64,7 @@ struct ServerOptions {
   int port = 8080;      ///< 0 picks a free port
   int max_depth = 6;    ///< directory levels searched below root
   ConversionInputs conversion_inputs;  ///< part of the cache key of each rcg (none when unset)
+  fs::path formations_dir;  ///< the team's formation files (root "team" of the editor; none when empty)
 };
 
 /// The HTTP server. Routes:
@@ -72,6 +73,9 @@ struct ServerOptions {
 ///   GET /api/list            → {"root": name, "logs": [{"path","kind":"replay"|"rcg","bytes"}]}
 ///   GET /api/replay?path=REL → the replay bytes (rcg converted and cached first)
 ///   GET /reports, /report/REL → tournament reports and their replay links (reports.h)
+///   GET /formation           → web_dir/formation.html, the formation editor
+///   GET /api/formations, GET|PUT /api/formation?root=served|team&path=REL,
+///   GET /api/formation/positions → the editor's files, documents and saves (formations.h)
 /// Bad paths get 403, missing files 404, failed conversions 500 with a text body.
 class Server {
  public:
