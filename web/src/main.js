@@ -1,6 +1,7 @@
 // Entry point of the page: starts the app, fills the log list and, with ?replay=PATH in the
 // URL, opens that log at once.
 import { App } from './app.js';
+import { installFormationLink } from './formation/link.js';
 
 const app = new App({
   document,
@@ -12,6 +13,7 @@ const app = new App({
 window.gliders = app; // for the browser test and for poking around in the console
 app.bootMs = performance.now(); // navigation start → modules loaded and the app built
 app.start();
+window.formationLink = installFormationLink(app, document, window); // "open formation at this ball position"
 
 const wanted = new URLSearchParams(location.search).get('replay');
 // Both requests at once: the replay does not wait for the list.
