@@ -54,32 +54,50 @@ std::optional<BaseConfig> team_config(std::string_view name) {
   return std::nullopt;
 }
 
+namespace {
+
+gliders::server::TeamEntry make_entry(const TeamChoice& t, BaseConfig cfg) {
+  gliders::server::TeamEntry e;
+  e.name = t.name;
+  e.description = t.description;
+  // The registry's teams play in the in-process fast mode, which waits for every player:
+  // a slow decision cannot miss a cycle there, and a wall-time cap would make the games
+  // depend on the machine's load. The node budget alone limits the search.
+  cfg.search.time_budget_ms = 0.0;
+  e.make_player = [cfg](const gliders::server::MemberSpec& m) -> std::unique_ptr<Client> {
+    PlayerConfig pc;
+    pc.team = m.team_name;
+    pc.goalie = m.goalie;
+    pc.version = m.version;
+    if (!m.debug_dir.empty()) pc.on_trace = make_debug_file_sink(m.debug_dir);
+    return std::make_unique<PlayerAgent>(pc, make_base_brain(cfg));
+  };
+  e.make_coach = [](const gliders::server::MemberSpec& m) -> std::unique_ptr<Client> {
+    CoachConfig cc;
+    cc.team = m.team_name;
+    cc.version = m.version;
+    return std::make_unique<CoachAgent>(cc);
+  };
+  return e;
+}
+
+}  // namespace
+
 void register_teams(gliders::server::TeamRegistry& registry) {
-  for (const auto& t : kTeams) {
-    gliders::server::TeamEntry e;
-    e.name = t.name;
-    e.description = t.description;
-    BaseConfig cfg = *team_config(t.name);
-    // The registry's teams play in the in-process fast mode, which waits for every player:
-    // a slow decision cannot miss a cycle there, and a wall-time cap would make the games
-    // depend on the machine's load. The node budget alone limits the search.
-    cfg.search.time_budget_ms = 0.0;
-    e.make_player = [cfg](const gliders::server::MemberSpec& m) -> std::unique_ptr<Client> {
-      PlayerConfig pc;
-      pc.team = m.team_name;
-      pc.goalie = m.goalie;
-      pc.version = m.version;
-      if (!m.debug_dir.empty()) pc.on_trace = make_debug_file_sink(m.debug_dir);
-      return std::make_unique<PlayerAgent>(pc, make_base_brain(cfg));
-    };
-    e.make_coach = [](const gliders::server::MemberSpec& m) -> std::unique_ptr<Client> {
-      CoachConfig cc;
-      cc.team = m.team_name;
-      cc.version = m.version;
-      return std::make_unique<CoachAgent>(cc);
-    };
-    registry.add(std::move(e));
-  }
+  for (const auto& t : kTeams) registry.add(make_entry(t, *team_config(t.name)));
+}
+
+Result<gliders::server::TeamEntry> team_with_formations(std::string_view name, const std::string& key,
+                                                        FormationSet formations) {
+  for (const auto& t : kTeams)
+    if (name == t.name) {
+      BaseConfig cfg = *team_config(t.name);
+      cfg.formations = std::move(formations);
+      auto e = make_entry(t, std::move(cfg));
+      e.name = key;
+      return e;
+    }
+  return fail("team", 0, "unknown team '" + std::string(name) + "' (formations apply to the built-in teams)");
 }
 
 }  // namespace gliders::agent

@@ -3,6 +3,9 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <thread>
 #include <vector>
@@ -12,6 +15,7 @@
 #include "gliders/core/params.h"
 #include "gliders/log/decision_log.h"
 #include "gliders/server/match.h"
+#include "gliders/view/formations.h"
 #include "team_registry.h"
 
 namespace gliders::app {
@@ -23,8 +27,40 @@ struct MatchArgs {
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool list = false;
   bool debug = false;
+  std::string formations_l, formations_r;
   std::vector<std::string> options;
 };
+
+// --formations / --right-formations: the side's team, rebuilt with that directory's formation
+// files, under its own name (or `<name>_f` when the other side plays the same team otherwise).
+Result<void> use_formations(server::TeamRegistry& reg, std::string& left, std::string& right,
+                            const std::string& dir_l, const std::string& dir_r) {
+#ifdef GLIDERS_HAVE_AGENT_TEAMS
+  const std::string name_l = left, name_r = right;
+  for (int side = 0; side < 2; ++side) {
+    const std::string& dir = side == 0 ? dir_l : dir_r;
+    if (dir.empty()) continue;
+    const std::string& name = side == 0 ? name_l : name_r;
+    auto set = agent::FormationSet::load(dir);
+    if (!set) {
+      Error e = set.error();
+      // A directory's own problems name the directory; a file's name the file and the line.
+      if (e.where == dir) e.where = std::string(side == 0 ? "--formations " : "--right-formations ") + dir, e.offset = 0;
+      return tl::unexpected(e);
+    }
+    const bool clash = name_l == name_r && dir_l != dir_r;
+    const std::string key = clash ? name + "_f" : name;
+    auto entry = agent::team_with_formations(name, key, std::move(*set));
+    if (!entry) return tl::unexpected(entry.error());
+    reg.add(std::move(*entry));
+    (side == 0 ? left : right) = key;
+  }
+  return {};
+#else
+  if (!dir_l.empty() || !dir_r.empty()) return fail("match", 0, "--formations needs the agent module's teams");
+  return {};
+#endif
+}
 }  // namespace
 
 Run add_match(CLI::App& app) {
@@ -47,13 +83,22 @@ Run add_match(CLI::App& app) {
   sub->add_flag("--debug", args->debug,
                 "write the players' decision debug stream (docs/debug-format.md) into <rcg name>.debug/, "
                 "which `gliders convert` and `gliders view` attach to the replay");
+  sub->add_option("--formations,--left-formations", args->formations_l,
+                  "the left team's formation directory (normal.conf, offense.conf, defense.conf, setplay-our.conf, "
+                  "setplay-opp.conf, before-kick-off.conf; a file left out keeps the built-in one), e.g. an edited "
+                  "copy of team/formations");
+  sub->add_option("--right-formations", args->formations_r, "the right team's formation directory");
   sub->add_option("options", args->options, "server::NAME=VALUE / player::NAME=VALUE options");
   return [args]() -> int {
-    const server::TeamRegistry reg = build_team_registry();
+    server::TeamRegistry reg = build_team_registry();
     if (args->list || args->left.empty() || args->right.empty()) {
       if (reg.entries().empty()) fmt::print("no teams registered\n");
       for (const auto& e : reg.entries()) fmt::print("{}\t{}\n", e.name, e.description);
       return args->list ? 0 : 2;
+    }
+    if (auto f = use_formations(reg, args->left, args->right, args->formations_l, args->formations_r); !f) {
+      fmt::print(stderr, "gliders match: {}\n", f.error().to_string());
+      return 2;
     }
     server::MatchConfig cfg = server::MatchConfig::defaults();
     cfg.seed = args->seed;
@@ -88,6 +133,15 @@ Run add_match(CLI::App& app) {
     fmt::print("{} {} - {} {}\n", r->team_l, r->score_l, r->score_r, r->team_r);
     if (!r->logs.rcg.empty()) fmt::print("rcg: {}\n", r->logs.rcg);
     if (!r->logs.rcl.empty()) fmt::print("rcl: {}\n", r->logs.rcl);
+    if ((!args->formations_l.empty() || !args->formations_r.empty()) && !r->logs.rcg.empty()) {
+      // Which formation files each side played with, for the log player's "formation" link.
+      const auto abs = [](const std::string& d) {
+        return d.empty() ? nlohmann::json(nullptr) : nlohmann::json(std::filesystem::absolute(d).lexically_normal().string());
+      };
+      const auto source = view::formation_source_file(r->logs.rcg);
+      std::ofstream(source) << nlohmann::json{{"l", abs(args->formations_l)}, {"r", abs(args->formations_r)}}.dump() << "\n";
+      fmt::print("formations: {}\n", source.string());
+    }
     if (args->debug && !r->logs.rcg.empty()) {
       auto moved = log::move_decision_dir(cfg.debug_dir, r->logs.rcg);
       if (!moved) {

@@ -123,6 +123,9 @@ Run add_tournament(CLI::App& app) {
   sub->add_option("--sbatch-arg", cfg.sbatch_args, "extra sbatch option, e.g. --sbatch-arg=--partition=x (repeatable)")
       ->allow_extra_args(false);
   sub->add_flag("--json", args->json, "print one JSON summary object on stdout at the end");
+  sub->add_option("--formations,--left-formations", cfg.formations_a,
+                  "team A's formation directory (a built-in team; see gliders match --formations)");
+  sub->add_option("--right-formations", cfg.formations_b, "team B's formation directory");
   sub->add_option("options", cfg.options, "server::NAME=VALUE / player::NAME=VALUE options for every game");
   return [args, game, sub]() -> int {
     if (sub->get_subcommand("play-game")->parsed()) return play_game(*game);
@@ -148,6 +151,20 @@ Run add_tournament(CLI::App& app) {
         if (p.filename().empty()) p = p.parent_path();
         *t = p.string();
       }
+    }
+    for (auto [dir, team] : {std::pair{&c.formations_a, &c.team_a}, std::pair{&c.formations_b, &c.team_b}}) {
+      if (dir->empty()) continue;
+      if (tournament::is_team_dir(*team)) {
+        fmt::print(stderr, "gliders tournament: --formations applies to built-in teams, not to the directory {}\n", *team);
+        return 2;
+      }
+#ifdef GLIDERS_HAVE_AGENT_TEAMS
+      if (auto set = agent::FormationSet::load(*dir); !set) {
+        fmt::print(stderr, "gliders tournament: formations: {}\n", set.error().to_string());
+        return 2;
+      }
+#endif
+      *dir = std::filesystem::absolute(*dir).lexically_normal().string();  // the workers may run elsewhere
     }
     if (!args->sprt.empty()) c.sprt = tournament::SprtParams{args->sprt[0], args->sprt[1], args->sprt[2], args->sprt[3]};
     c.exe = self_exe();

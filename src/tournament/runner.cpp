@@ -37,6 +37,8 @@ std::map<std::string, std::string> TournamentConfig::identity() const {
   m["sprt"] = sprt ? fmt::format("{} {} {} {}", sprt->elo0, sprt->elo1, sprt->alpha, sprt->beta) : "none";
   // Only when set, so that stores written before the option existed still resume.
   if (!server_cmd.empty()) m["server"] = server_cmd;
+  if (!formations_a.empty()) m["formations_a"] = formations_a;
+  if (!formations_b.empty()) m["formations_b"] = formations_b;
   return m;
 }
 
@@ -105,6 +107,10 @@ std::vector<std::string> TournamentConfig::game_command(int index, const std::st
   } else {
     // One thread per game: the games themselves already run in parallel (--jobs).
     args = {exe, "match", "--left", left, "--right", right, "--seed", game_seed, "--out", dir, "--threads", "1"};
+    const std::string& formations_l = a_left ? formations_a : formations_b;
+    const std::string& formations_r = a_left ? formations_b : formations_a;
+    if (!formations_l.empty()) args.insert(args.end(), {"--formations", formations_l});
+    if (!formations_r.empty()) args.insert(args.end(), {"--right-formations", formations_r});
   }
   for (const auto& o : options) args.push_back(o);
   return args;

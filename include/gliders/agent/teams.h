@@ -23,4 +23,10 @@ std::vector<std::string> team_names();
 /// The policy configuration of a team by name; nullopt for an unknown name.
 std::optional<BaseConfig> team_config(std::string_view name);
 
+/// The registry entry of team `name` (one of the above) whose players position with
+/// `formations` instead of the built-in ones (`gliders match --formations DIR`); registered
+/// under `key` (the name the match plays it under). Fails for an unknown name.
+Result<gliders::server::TeamEntry> team_with_formations(std::string_view name, const std::string& key,
+                                                        FormationSet formations);
+
 }  // namespace gliders::agent

@@ -34,6 +34,7 @@ struct TournamentConfig {
   bool slurm = false;                      ///< submit the games as a Slurm job array
   std::vector<std::string> sbatch_args;    ///< extra sbatch options (e.g. --partition=x)
   double slurm_poll_s = 1;                 ///< how often squeue and the result files are checked
+  std::string formations_a, formations_b;  ///< built-in teams: formation directories ("" = built-in)
   /// True if the games are played over the network (a team directory or an external server).
   bool network() const;
   /// The command line of game `index`, with its logs in `dir`; `port` for network games.
