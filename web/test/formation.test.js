@@ -178,9 +178,16 @@ describe('editor state', () => {
     expect(s.violations()).toEqual([]);
     s.select(0);
     const p3 = s.samples[0].players[2];
-    s.movePlayer(2, { x: p3.x + 0.5, y: p3.y }); // player 2 now right of player 3 in one sample
+    // Elsewhere player 2 stands 1 m left and 3 m above player 3; here the other way round:
+    // half-way between the samples the two would stand on one spot.
+    s.movePlayer(2, { x: p3.x + 1, y: p3.y + 3 });
     const v = s.violations();
-    expect(v.some((e) => e.a === 2 && e.b === 3 && e.axis === 'x')).toBe(true);
+    expect(v.some((e) => e.a === 2 && e.b === 3)).toBe(true);
+    expect(v.every((e) => s.triangles[e.tri].includes(0))).toBe(true);
+    s.undo();
+    s.select(0);
+    s.movePlayer(2, { x: p3.x + 1, y: p3.y + 2.9 }); // passes beside it: no meeting
+    expect(s.violations().some((e) => e.a === 2 && e.b === 3)).toBe(false);
   });
 });
 

@@ -53,9 +53,9 @@ function render() {
   const sel = list.querySelector('.sel');
   if (sel && sel.scrollIntoView) sel.scrollIntoView({ block: 'nearest' });
   const all = state.violations();
-  $('warnings').replaceChildren(...(all.length ? [] : ['no crossing players']).map((t) => t),
-    ...near.map((v) => { const d = document.createElement('div'); d.textContent = `here: ${v.a} and ${v.b} cross in ${v.axis}`; return d; }),
-    ...(all.length ? [`${all.length} crossing(s) in all triangles`] : []));
+  $('warnings').replaceChildren(...(all.length ? [] : ['no crossing players']),
+    ...near.map((v) => { const d = document.createElement('div'); d.textContent = `here: ${v.a} and ${v.b} meet (they cross)`; return d; }),
+    ...(all.length ? [`${all.length} crossing pair(s) in all triangles`] : []));
   $('symmetric').checked = state.symmetric;
   $('triangles').checked = state.showTriangles;
   $('save').classList.toggle('dirty', state.dirty);

@@ -297,23 +297,33 @@ export class EditorState {
 
   // ------------------------------------------------------------------ constraints
   /**
-   * Pairs of players that would cross inside a triangle: their order in x or in y is not the
-   * same at the triangle's three samples, so somewhere between them the two stand level and
-   * pass each other. The goalie is left out. [{tri, a, b, axis}]
+   * Pairs of players whose interpolated positions meet somewhere inside a triangle: the blend
+   * of the triangle's three samples is affine in the weights, so players a and b stand on
+   * the same spot for some ball in it exactly when the origin lies in the triangle of their
+   * three offsets p_a - p_b; on either side of that ball they have passed each other. The
+   * goalie is left out. [{tri, a, b}]
    */
   violations(triangleIndex = null) {
     const out = [];
     const list = triangleIndex === null ? this.triangles.map((_, i) => i) : [triangleIndex];
+    const cross = (o, p, q) => (p.x - o.x) * (q.y - o.y) - (p.y - o.y) * (q.x - o.x);
+    const zero = { x: 0, y: 0 };
     for (const ti of list) {
       const t = this.triangles[ti];
       if (!t) continue;
       const S = t.map((i) => this.f.samples[i].players);
       for (let a = 1; a < 11; a += 1) {
         for (let b = a + 1; b < 11; b += 1) {
-          for (const axis of ['x', 'y']) {
-            const signs = S.map((ps) => Math.sign(ps[a][axis] - ps[b][axis]));
-            if (signs.includes(1) && signs.includes(-1)) out.push({ tri: ti, a: a + 1, b: b + 1, axis });
+          const [d0, d1, d2] = S.map((ps) => ({ x: ps[a].x - ps[b].x, y: ps[a].y - ps[b].y }));
+          const c1 = cross(d0, d1, zero), c2 = cross(d1, d2, zero), c3 = cross(d2, d0, zero);
+          const inside = (c1 >= 0 && c2 >= 0 && c3 >= 0) || (c1 <= 0 && c2 <= 0 && c3 <= 0);
+          if (!inside) continue;
+          if (c1 === 0 && c2 === 0 && c3 === 0) {
+            // the offsets lie on one line: the origin must be between two of them
+            const between = (p, q) => Math.min(p.x, q.x) <= 0 && Math.max(p.x, q.x) >= 0 && Math.min(p.y, q.y) <= 0 && Math.max(p.y, q.y) >= 0;
+            if (!(between(d0, d1) || between(d1, d2) || between(d0, d2))) continue;
           }
+          out.push({ tri: ti, a: a + 1, b: b + 1 });
         }
       }
     }
