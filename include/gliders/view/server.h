@@ -67,6 +67,7 @@ struct ServerOptions {
   /// The match statistics of an rcg log as JSON text (docs/stats.md), behind /api/stats;
   /// computed once per log version and kept in memory. Unset: /api/stats answers 404.
   std::function<Result<std::string>(const fs::path& rcg)> stats;
+  fs::path formations_dir;  ///< the team's formation files (root "team" of the editor; none when empty)
 };
 
 /// The HTTP server. Routes:
@@ -76,6 +77,9 @@ struct ServerOptions {
 ///   GET /api/replay?path=REL → the replay bytes (rcg converted and cached first)
 ///   GET /api/stats?path=REL  → the match statistics JSON of an rcg log (404 for a replay)
 ///   GET /reports, /report/REL → tournament reports and their replay links (reports.h)
+///   GET /formation           → web_dir/formation.html, the formation editor
+///   GET /api/formations, GET|PUT /api/formation?root=served|team&path=REL,
+///   GET /api/formation/positions → the editor's files, documents and saves (formations.h)
 /// Bad paths get 403, missing files 404, failed conversions 500 with a text body.
 class Server {
  public:
