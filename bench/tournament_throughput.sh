@@ -94,9 +94,10 @@ for g in $(seq 1 "$NET_GAMES"); do
     server::game_log_dir="$dir" server::text_log_dir="$dir" > "$dir/server.out" 2> "$dir/server.err" &
   server_pid=$!
   sleep 1
-  GLIDERS_BIN="$BIN" "$HERE/team/start.sh" -p "$port" -t "$ta" > "$dir/a.log" 2>&1
-  GLIDERS_BIN="$BIN" "$HERE/team/start.sh" -p "$port" -t "$tb" > "$dir/b.log" 2>&1
-  pids=$(cat "$HERE/team/.pids.$ta" "$HERE/team/.pids.$tb")
+  export GLIDERS_RUN_DIR="$dir/run"  # start.sh keeps its PID files there (NAME@PORT.pids)
+  GLIDERS_BIN="$BIN" "$HERE/team/start.sh" -p "$port" -t "$ta" --policy base > "$dir/a.log" 2>&1
+  GLIDERS_BIN="$BIN" "$HERE/team/start.sh" -p "$port" -t "$tb" --policy base > "$dir/b.log" 2>&1
+  pids=$(grep -hv '^#' "$GLIDERS_RUN_DIR/$ta@$port.pids" "$GLIDERS_RUN_DIR/$tb@$port.pids")
   declare -A hwm=() cpu=()
   while kill -0 "$server_pid" 2>/dev/null; do
     for p in $pids; do
@@ -112,7 +113,8 @@ for g in $(seq 1 "$NET_GAMES"); do
   wait "$server_pid"
   t1=$(now)
   for p in $pids; do kill "$p" 2>/dev/null; done
-  rm -f "$HERE/team/.pids.$ta" "$HERE/team/.pids.$tb"
+  "$HERE/team/kill.sh" -t "$ta" -p "$port"
+  "$HERE/team/kill.sh" -t "$tb" -p "$port"
   agents_kb=0; agent_max_kb=0; agents_ticks=0
   for p in "${!cpu[@]}"; do agents_ticks=$((agents_ticks + cpu[$p])); done
   for p in "${!hwm[@]}"; do

@@ -10,3 +10,13 @@ target_link_libraries(app_player_debug_e2e_test PRIVATE gliders_log SQLite::SQLi
 target_compile_definitions(app_player_debug_e2e_test PRIVATE GLIDERS_BIN="$<TARGET_FILE:gliders>")
 add_dependencies(app_player_debug_e2e_test gliders)
 gtest_discover_tests(app_player_debug_e2e_test PROPERTIES LABELS e2e TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
+# The competition package (team/start.sh, team/kill.sh) as a competition runs it.
+add_executable(app_team_package_e2e_test team_package_e2e_test.cpp ${CMAKE_SOURCE_DIR}/tests/tournament/e2e_support.cpp)
+target_include_directories(app_team_package_e2e_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/tournament)
+target_link_libraries(app_team_package_e2e_test PRIVATE SQLite::SQLite3 GTest::gtest_main gliders_warnings)
+target_compile_definitions(app_team_package_e2e_test PRIVATE GLIDERS_BIN="$<TARGET_FILE:gliders>"
+                           GLIDERS_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+add_dependencies(app_team_package_e2e_test gliders)
+gtest_discover_tests(app_team_package_e2e_test PROPERTIES LABELS e2e TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
