@@ -56,17 +56,31 @@ std::array<int, 12> choose_player_types(const std::vector<PlayerType>& types,
   return out;
 }
 
-// Freeform is allowed whenever play is stopped (spec: not play_on); the server's allowance
-// (say_coach_cnt_max per half) is far above what changes of the estimates need.
+// Freeform is allowed whenever play is stopped (spec §9.2: not play_on); the server's allowance
+// (say_coach_cnt_max per half) is far above what changes of the estimates need. A set piece
+// becomes play_on the moment its taker kicks, in the same receive phase as our say, and the real
+// server then answers (error cannot_say_freeform_while_playon). So the coach speaks only while no
+// kick can end the stoppage this cycle: before kick-off and in the referee's stoppages (goal,
+// foul, offside, back pass, faults) kicks are void, a goal kick ends only in the step, and in
+// the other set pieces nobody may be within reach (kick, tackle, catch) of the ball.
+bool freeform_cannot_meet_play_on(std::string_view play_mode, const GlobalState& see) {
+  for (const char* m : {"before_kick_off", "goal_l", "goal_r", "foul_", "offside_", "back_pass_", "free_kick_fault_",
+                        "catch_fault_", "illegal_defense_", "goal_kick_"})
+    if (play_mode.rfind(m, 0) == 0) return true;
+  bool set_piece = false;
+  for (const char* m : {"kick_off_", "kick_in_", "corner_kick_", "free_kick_", "indirect_free_kick_", "half_time"})
+    set_piece = set_piece || play_mode.rfind(m, 0) == 0;
+  if (!set_piece) return false;
+  constexpr double kReach = 3.5;  // above tackle_dist (2) and the goalie's catch reach
+  for (const auto& pl : see.players)
+    if (pl.pos.dist(see.ball_pos) < kReach) return false;
+  return true;
+}
+
 void CoachAgent::tell_opponent_types(std::vector<std::string>& out) {
   constexpr int kMaxMessages = 40;
   if (!connected_ || type_messages_ >= kMaxMessages) return;
-  // Only modes that surely stop play (a card or a drop ball can leave play on).
-  bool stopped = false;
-  for (const char* m : {"kick_off_", "kick_in_", "corner_kick_", "goal_kick_", "free_kick_", "indirect_free_kick_",
-                        "goal_l", "goal_r", "foul_", "offside_", "back_pass_", "catch_fault_", "half_time"})
-    stopped = stopped || play_mode_.rfind(m, 0) == 0;
-  if (!stopped) return;
+  if (!freeform_cannot_meet_play_on(play_mode_, see_)) return;
   const std::string text = encode_opponent_types(opponent_types());
   if (text == sent_opponent_types_) return;
   out.push_back(fmt::format("(say (freeform \"{}\"))", text));

@@ -225,3 +225,35 @@ TEST(CoachTest, TypeChoiceRespectsPtMaxAndPutsFastTypesForward) {
   ASSERT_EQ(out.size(), 1u);
   EXPECT_EQ(out[0], "(done)");
 }
+
+// The real server refuses a freeform say that arrives in play_on; a set piece turns into play_on
+// as soon as its taker kicks, within the same receive phase. The coach speaks only when no kick
+// can do that this cycle (seen on the real server: one (error cannot_say_freeform_while_playon)
+// a game, after a say in a kick_in).
+TEST(CoachTest, FreeformOnlyWhenNoKickCanStartPlayThisCycle) {
+  GlobalState see;
+  see.ball_pos = {10.0, 34.0};
+  GlobalPlayer taker;
+  taker.pos = {10.5, 33.6};
+  GlobalPlayer far;
+  far.pos = {-20.0, 0.0};
+  see.players = {far};
+  // Kicks are void in these modes, or (goal kick) the mode changes only in the step.
+  for (const char* m : {"before_kick_off", "goal_l", "foul_charge_r", "offside_l", "back_pass_r", "free_kick_fault_l",
+                        "catch_fault_r", "goal_kick_l"}) {
+    EXPECT_TRUE(freeform_cannot_meet_play_on(m, see)) << m;
+    see.players = {far, taker};
+    EXPECT_TRUE(freeform_cannot_meet_play_on(m, see)) << m;
+    see.players = {far};
+  }
+  // A set piece: safe while nobody is within reach of the ball, not once the taker is there.
+  for (const char* m : {"kick_in_l", "corner_kick_r", "free_kick_l", "indirect_free_kick_r", "kick_off_l"}) {
+    see.players = {far};
+    EXPECT_TRUE(freeform_cannot_meet_play_on(m, see)) << m;
+    see.players = {far, taker};
+    EXPECT_FALSE(freeform_cannot_meet_play_on(m, see)) << m;
+  }
+  // Play on, drop ball (it becomes play_on at once), and anything unknown: never.
+  see.players = {far};
+  for (const char* m : {"play_on", "drop_ball", "", "something_new"}) EXPECT_FALSE(freeform_cannot_meet_play_on(m, see)) << m;
+}

@@ -11,6 +11,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gliders/agent/percept.h"
@@ -30,6 +31,11 @@ struct CoachConfig {
 /// Type per unum (index 1..11) chosen for `types` under `pp` (pt_max); index 0 unused.
 std::array<int, 12> choose_player_types(const std::vector<PlayerType>& types,
                                         const ServerParams& sp, const PlayerParams& pp);
+
+/// True when a freeform say sent now cannot reach the server in play_on: in `play_mode` (the
+/// last referee mode) no kick can end the stoppage during this cycle's receive phase, given the
+/// positions of `see` (the see_global of this cycle).
+bool freeform_cannot_meet_play_on(std::string_view play_mode, const GlobalState& see);
 
 class CoachAgent : public Client {
  public:
