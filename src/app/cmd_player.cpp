@@ -65,10 +65,10 @@ Run add_player(CLI::App& app) {
       return 1;
     }
     const auto& s = player.stats();
-    fmt::print(stderr, "gliders player {} {}: {} thinks, mean think {:.3f} ms, {} errors{}\n", a->team,
+    fmt::print(stderr, "gliders player {} {}: {} thinks, mean think {:.3f} ms, {} errors, {} warnings{}\n", a->team,
                player.world().self().unum, s.thinks,
                s.thinks ? static_cast<double>(s.think_ns_total) / static_cast<double>(s.thinks) / 1e6 : 0.0,
-               s.errors, r->timed_out ? " (server went silent)" : "");
+               s.errors, s.warnings, r->timed_out ? " (server went silent)" : "");
     for (const auto& e : s.first_errors) fmt::print(stderr, "  {}\n", e);
     return player.connected() ? 0 : 1;
   };

@@ -20,3 +20,18 @@ target_compile_definitions(app_team_package_e2e_test PRIVATE GLIDERS_BIN="$<TARG
 add_dependencies(app_team_package_e2e_test gliders)
 gtest_discover_tests(app_team_package_e2e_test PROPERTIES LABELS e2e TIMEOUT 120 DISCOVERY_TIMEOUT 60)
 
+# Games against the reference software (../shared/reference; the tests skip where it is absent).
+# One reference game at a time: each takes both cores for its ~15 s.
+get_filename_component(GLIDERS_DEFAULT_REFERENCE "${CMAKE_SOURCE_DIR}/../shared/reference" ABSOLUTE)
+set(GLIDERS_REFERENCE "${GLIDERS_DEFAULT_REFERENCE}" CACHE PATH "The real rcssserver, helios-base and librcsc tools")
+add_executable(app_real_server_e2e_test real_server_e2e_test.cpp rcg_tools_e2e_test.cpp reference_support.cpp
+               udp_proxy.cpp ${CMAKE_SOURCE_DIR}/tests/tournament/e2e_support.cpp)
+target_include_directories(app_real_server_e2e_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/tournament)
+target_link_libraries(app_real_server_e2e_test PRIVATE gliders_log SQLite::SQLite3 GTest::gtest_main Threads::Threads
+                      gliders_warnings)
+target_compile_definitions(app_real_server_e2e_test PRIVATE GLIDERS_BIN="$<TARGET_FILE:gliders>"
+                           GLIDERS_SOURCE_DIR="${CMAKE_SOURCE_DIR}" GLIDERS_REFERENCE="${GLIDERS_REFERENCE}"
+                           GLIDERS_FIXTURES="${GLIDERS_FIXTURES}")
+add_dependencies(app_real_server_e2e_test gliders)
+gtest_discover_tests(app_real_server_e2e_test PROPERTIES LABELS e2e TIMEOUT 240 DISCOVERY_TIMEOUT 60
+                     RESOURCE_LOCK reference_game)

@@ -1,0 +1,225 @@
+// Our team on the real rcssserver 19.0.0, and helios-base (the field's base team) on our server:
+// short synch-mode games (server::half_time=30, 600 cycles) in which every client of the team
+// under test goes through a recording UDP proxy. For that team: all 11 players and the coach
+// connect, the server sends it no (error ...) or (warning ...) at all, the game runs to
+// time_over, and its processes exit by themselves once the server has closed. Skipped, with the
+// reason, where ../shared/reference is absent. Every process runs in its own session and is
+// killed by session id at the end, whatever failed.
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <regex>
+#include <set>
+#include <thread>
+#include <string>
+#include <vector>
+
+#include "e2e_support.h"
+#include "gliders/log/rcg.h"
+#include "reference_support.h"
+#include "udp_proxy.h"
+
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr int kHalfTime = 30;              // seconds of 10 cycles: 300 cycles a half
+constexpr int kCycles = kHalfTime * 20;    // the whole game
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& tag) {
+    path = fs::temp_directory_path() / ("gliders-" + tag + "-" + std::to_string(getpid()));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+// What the proxy saw of one team: its 11 players' and its coach's inits and every error reply.
+struct TeamView {
+  std::set<int> unums;
+  char side = 0;
+  int coaches = 0;
+  std::vector<std::string> errors;  ///< "client PORT: (error ...)"
+  std::vector<std::string> unanswered;
+};
+
+TeamView view_of(const std::vector<e2e::ProxySession>& sessions) {
+  TeamView v;
+  static const std::regex player_init(R"(^\(init ([lr]) (\d+) )");
+  static const std::regex coach_init(R"(^\(init ([lr]) ok\))");
+  for (const auto& s : sessions) {
+    const e2e::ProxyDatagram* first = nullptr;
+    for (const auto& d : s.datagrams)
+      if (d.to_client) {
+        first = &d;
+        break;
+      }
+    if (!first) {
+      v.unanswered.push_back("client " + std::to_string(s.client_port));
+      continue;
+    }
+    std::smatch m;
+    if (s.port_offset == 0 && std::regex_search(first->text, m, player_init)) {
+      v.unums.insert(std::stoi(m[2]));
+      v.side = m[1].str()[0];
+    } else if (s.port_offset == 2 && std::regex_search(first->text, m, coach_init)) {
+      ++v.coaches;
+    }
+    for (const auto& e : e2e::error_replies(s)) v.errors.push_back("client " + std::to_string(s.client_port) + ": " + e);
+  }
+  return v;
+}
+
+void expect_team_clean(const TeamView& v, char side) {
+  EXPECT_EQ(v.unums.size(), 11u) << "players that got an init reply";
+  if (!v.unums.empty()) {
+    EXPECT_EQ(*v.unums.begin(), 1);
+    EXPECT_EQ(*v.unums.rbegin(), 11);
+  }
+  EXPECT_EQ(v.side, side);
+  EXPECT_EQ(v.coaches, 1) << "online coaches that got (init " << side << " ok)";
+  EXPECT_TRUE(v.unanswered.empty()) << v.unanswered.size() << " clients got no answer";
+  std::string all;
+  for (std::size_t i = 0; i < v.errors.size() && i < 20; ++i) all += "\n  " + v.errors[i];
+  EXPECT_TRUE(v.errors.empty()) << v.errors.size() << " error/warning replies:" << all;
+}
+
+// The finished game's rcg: named L_n-vs-R_m (no longer incomplete), every cycle to time_over.
+void expect_game_completed(const fs::path& logs, const std::string& left, const std::string& right) {
+  const fs::path rcg = e2e::only_file(logs, ".rcg");
+  ASSERT_FALSE(rcg.empty()) << "no single rcg in " << logs;
+  const std::string name = rcg.filename().string();
+  EXPECT_EQ(name.find("incomplete"), std::string::npos) << name;
+  EXPECT_TRUE(std::regex_search(name, std::regex(left + "_\\d+-vs-" + right + "_\\d+\\.rcg$"))) << name;
+  auto game = gliders::log::read_rcg(rcg.string());
+  ASSERT_TRUE(game.has_value()) << game.error().to_string();
+  ASSERT_FALSE(game->frames.empty());
+  EXPECT_EQ(game->frames.back().cycle, kCycles);
+  ASSERT_FALSE(game->playmodes.empty());
+  EXPECT_EQ(game->playmodes.back().name, "time_over");
+  EXPECT_EQ(game->team_l(), left);
+  EXPECT_EQ(game->team_r(), right);
+}
+
+std::vector<std::string> gliders_team(int port, const std::string& name, const fs::path& logs) {
+  return {"/bin/sh", GLIDERS_SOURCE_DIR "/team/start.sh", "-b", GLIDERS_BIN, "-h", "127.0.0.1",
+          "-p", std::to_string(port), "-P", std::to_string(port + 2), "-t", name, "--log-dir", logs.string()};
+}
+
+std::vector<std::string> helios_team(const fs::path& view, int port, const std::string& name) {
+  return {"/bin/sh", (view / "helios-base" / "start.sh").string(), "-h", "127.0.0.1", "-p", std::to_string(port),
+          "-P", std::to_string(port + 2), "-t", name};
+}
+
+// Our players' own summary lines (written when they exit): "... E errors, W warnings" for each.
+void expect_players_reported_no_errors(const fs::path& dir, const std::string& team) {
+  int reports = 0;
+  for (int u = 1; u <= 11; ++u) {
+    const std::string log = e2e::read_text(dir / (team + "-" + std::to_string(u) + ".log"));
+    std::smatch m;
+    if (std::regex_search(log, m, std::regex(R"(gliders player \S+ \d+: .* (\d+) errors, (\d+) warnings)"))) {
+      ++reports;
+      EXPECT_EQ(m[1], "0") << "player " << u << ":\n" << log;
+      EXPECT_EQ(m[2], "0") << "player " << u << ":\n" << log;
+    }
+  }
+  EXPECT_EQ(reports, 11) << "players that wrote their exit summary";
+}
+
+struct Ports {
+  int server = 0, proxy = 0;
+};
+Ports two_blocks() {
+  Ports p;
+  const int base = 24000 + static_cast<int>(getpid() % 500) * 12;
+  p.server = e2e::free_ports(base, 3, false);
+  p.proxy = p.server > 0 ? e2e::free_ports(p.server + 3, 3, false) : -1;
+  return p;
+}
+
+}  // namespace
+
+TEST(RealServerE2E, GlidersAgainstHeliosBaseOnTheRealServer) {
+  std::string why;
+  const auto ref = e2e::reference_dir(why);
+  if (!ref) GTEST_SKIP() << why;
+  TempDir tmp("real-server");
+  const auto view = e2e::reference_view(*ref, tmp.path / "ref", why);
+  ASSERT_TRUE(view) << why;
+  const fs::path logs = tmp.path / "logs", team_logs = tmp.path / "team";
+  fs::create_directories(logs);
+  const Ports ports = two_blocks();
+  ASSERT_GT(ports.proxy, 0);
+  const std::string ours = "GL" + std::to_string(getpid() % 100000), theirs = "HB" + std::to_string(getpid() % 100000);
+
+  std::vector<std::string> server = {"/bin/sh", (*view / "rcssserver").string()};
+  for (const auto& o : e2e::game_options(ports.server, kHalfTime, logs)) server.push_back(o);
+  e2e::Session srv(e2e::start(server, tmp.path / "server.out", true));
+  ASSERT_TRUE(e2e::wait_udp_bound(ports.server, std::chrono::seconds(15))) << e2e::read_text(tmp.path / "server.out");
+  e2e::UdpProxy proxy(ports.proxy, ports.server);
+  ASSERT_TRUE(proxy.ok()) << proxy.error();
+
+  // Ours first (left side), through the proxy; helios-base directly.
+  e2e::Session team(e2e::start(gliders_team(ports.proxy, ours, team_logs), tmp.path / "ours.out", true));
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  e2e::Session helios(e2e::start(helios_team(*view, ports.server, theirs), tmp.path / "helios.out", true));
+
+  const int st = e2e::wait_bounded(srv.pid, std::chrono::seconds(150));
+  srv.pid = -1;
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << e2e::read_text(tmp.path / "server.out");
+  // Once the server is gone our clients leave by themselves (time_over, or its silence).
+  EXPECT_TRUE(e2e::wait_sessions_empty({&team}, std::chrono::seconds(20)))
+      << team.members().size() << " of our processes still run after the server closed";
+  proxy.stop();
+
+  expect_game_completed(logs, ours, theirs);
+  expect_team_clean(view_of(proxy.sessions()), 'l');
+  expect_players_reported_no_errors(team_logs, ours);
+}
+
+TEST(RealServerE2E, HeliosBaseAgainstGlidersOnOurServer) {
+  std::string why;
+  const auto ref = e2e::reference_dir(why);
+  if (!ref) GTEST_SKIP() << why;
+  TempDir tmp("our-server");
+  const auto view = e2e::reference_view(*ref, tmp.path / "ref", why);
+  ASSERT_TRUE(view) << why;
+  const fs::path logs = tmp.path / "logs", team_logs = tmp.path / "team";
+  fs::create_directories(logs);
+  const Ports ports = two_blocks();
+  ASSERT_GT(ports.proxy, 0);
+  const std::string ours = "GL" + std::to_string(getpid() % 100000), theirs = "HB" + std::to_string(getpid() % 100000);
+
+  std::vector<std::string> server = {GLIDERS_BIN, "server", "--quiet", "--seed", "14"};
+  for (const auto& o : e2e::game_options(ports.server, kHalfTime, logs)) server.push_back(o);
+  e2e::Session srv(e2e::start(server, tmp.path / "server.out", true));
+  ASSERT_TRUE(e2e::wait_udp_bound(ports.server, std::chrono::seconds(15))) << e2e::read_text(tmp.path / "server.out");
+  e2e::UdpProxy proxy(ports.proxy, ports.server);
+  ASSERT_TRUE(proxy.ok()) << proxy.error();
+
+  // helios-base first (left side), through the proxy; ours directly.
+  e2e::Session helios(e2e::start(helios_team(*view, ports.proxy, theirs), tmp.path / "helios.out", true));
+  std::this_thread::sleep_for(std::chrono::seconds(3));
+  e2e::Session team(e2e::start(gliders_team(ports.server, ours, team_logs), tmp.path / "ours.out", true));
+
+  const int st = e2e::wait_bounded(srv.pid, std::chrono::seconds(150));
+  srv.pid = -1;
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << e2e::read_text(tmp.path / "server.out");
+  EXPECT_TRUE(e2e::wait_sessions_empty({&helios, &team}, std::chrono::seconds(30)))
+      << helios.members().size() << " helios-base and " << team.members().size()
+      << " of our processes still run after the server closed";
+  proxy.stop();
+
+  expect_game_completed(logs, theirs, ours);
+  expect_team_clean(view_of(proxy.sessions()), 'l');
+  expect_players_reported_no_errors(team_logs, ours);
+}
