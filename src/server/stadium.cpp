@@ -851,7 +851,10 @@ struct Stadium::Impl {
     if (!doc) return send(c.ep, "(error illegal_command_form)");
     sim::World& W = w();
     auto& cs = W.coach_sensors[static_cast<std::size_t>(c.slot)];
-    for (std::size_t k = 0; k < doc->size(); ++k) {
+    // rcssserver runs only the first command of an online coach's datagram (recorded: "(eye on)
+    // (team_names)" gets "(ok eye on)" alone, "(team_names)(eye on)" the team names alone).
+    const std::size_t commands = std::min<std::size_t>(doc->size(), 1);
+    for (std::size_t k = 0; k < commands; ++k) {
       const sexp::View v = (*doc)[k];
       const std::string_view h = v.head();
       if (h == "done") {

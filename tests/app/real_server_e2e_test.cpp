@@ -5,7 +5,11 @@
 // time_over, and its processes exit by themselves once the server has closed. Skipped, with the
 // reason, where ../shared/reference is absent. Every process runs in its own session and is
 // killed by session id at the end, whatever failed.
+#include <arpa/inet.h>
 #include <gtest/gtest.h>
+#include <netinet/in.h>
+#include <poll.h>
+#include <sys/socket.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -222,4 +226,100 @@ TEST(RealServerE2E, HeliosBaseAgainstGlidersOnOurServer) {
   expect_game_completed(logs, theirs, ours);
   expect_team_clean(view_of(proxy.sessions()), 'l');
   expect_players_reported_no_errors(team_logs, ours);
+}
+
+namespace {
+
+// A bare UDP client of the rcssserver protocol: the first datagram goes to the given port, later
+// ones to wherever the server answered from.
+class ProbeClient {
+ public:
+  explicit ProbeClient(int port) : fd_(::socket(AF_INET, SOCK_DGRAM, 0)) {
+    to_.sin_family = AF_INET;
+    to_.sin_port = htons(static_cast<std::uint16_t>(port));
+    to_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  }
+  ~ProbeClient() { ::close(fd_); }
+  ProbeClient(const ProbeClient&) = delete;
+  ProbeClient& operator=(const ProbeClient&) = delete;
+  void send(const std::string& text) {
+    const std::string d = text + '\0';
+    ::sendto(fd_, d.data(), d.size(), 0, reinterpret_cast<const sockaddr*>(&to_), sizeof to_);
+  }
+  /// Every datagram that arrives within `ms` (trailing NULs stripped), minus the periodic ones.
+  std::vector<std::string> replies(int ms) {
+    std::vector<std::string> out;
+    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
+    char buf[65536];
+    while (std::chrono::steady_clock::now() < end) {
+      pollfd p{fd_, POLLIN, 0};
+      if (::poll(&p, 1, 20) <= 0) continue;
+      sockaddr_in from{};
+      socklen_t len = sizeof from;
+      const ssize_t n = ::recvfrom(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &len);
+      if (n <= 0) continue;
+      to_ = from;
+      std::string t(buf, static_cast<std::size_t>(n));
+      while (!t.empty() && (t.back() == '\0' || t.back() == '\n')) t.pop_back();
+      for (const char* periodic : {"(see_global", "(hear", "(player_type", "(server_param", "(player_param",
+                                   "(sense_body", "(see ", "(change_player_type", "(clang", "(ok clang"})
+        if (t.rfind(periodic, 0) == 0) t.clear();
+      if (!t.empty()) out.push_back(t);
+    }
+    return out;
+  }
+
+ private:
+  int fd_;
+  sockaddr_in to_{};
+};
+
+// The replies of a server on `port` to an online coach's multi-command datagrams (a player of
+// team A connected first, as the coach's init needs).
+std::vector<std::vector<std::string>> online_coach_replies(int port, const std::vector<std::string>& datagrams) {
+  ProbeClient player(port), coach(port + 2);
+  player.send("(init A (version 19))");
+  player.replies(300);
+  coach.send("(init A (version 19))");
+  coach.replies(300);
+  std::vector<std::vector<std::string>> out;
+  for (const auto& d : datagrams) {
+    coach.send(d);
+    out.push_back(coach.replies(400));
+  }
+  return out;
+}
+
+}  // namespace
+
+// Protocol gap: rcssserver runs only the first command of an online coach's datagram. Recorded
+// from the real server here and compared with ours, datagram by datagram (the replies' text up
+// to a trailing newline, which the real server puts after team_names).
+TEST(RealServerE2E, OnlineCoachRunsOnlyTheFirstCommandOfADatagramOnBothServers) {
+  std::string why;
+  const auto ref = e2e::reference_dir(why);
+  if (!ref) GTEST_SKIP() << why;
+  TempDir tmp("coach-datagrams");
+  const auto view = e2e::reference_view(*ref, tmp.path / "ref", why);
+  ASSERT_TRUE(view) << why;
+  const std::vector<std::string> datagrams = {"(team_names)(eye on)", "(eye on)(team_names)", "(eye off) (team_names)",
+                                              "(team_names)"};
+  std::vector<std::vector<std::vector<std::string>>> seen;
+  for (bool real : {true, false}) {
+    const int port = e2e::free_ports(27000 + static_cast<int>(getpid() % 500) * 6, 3, false);
+    ASSERT_GT(port, 0);
+    std::vector<std::string> server = real ? std::vector<std::string>{"/bin/sh", (*view / "rcssserver").string()}
+                                           : std::vector<std::string>{GLIDERS_BIN, "server", "--quiet"};
+    for (const auto& o : {"server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(port + 1),
+                          "server::olcoach_port=" + std::to_string(port + 2), std::string("server::game_logging=false"),
+                          std::string("server::text_logging=false")})
+      server.push_back(o);
+    e2e::Session srv(e2e::start(server, tmp.path / (real ? "real.out" : "ours.out"), true));
+    ASSERT_TRUE(e2e::wait_udp_bound(port + 2, std::chrono::seconds(15)));
+    seen.push_back(online_coach_replies(port, datagrams));
+  }
+  const std::vector<std::vector<std::string>> expected = {
+      {"(ok team_names (team l A))"}, {"(ok eye on)"}, {"(ok eye off)"}, {"(ok team_names (team l A))"}};
+  EXPECT_EQ(seen[0], expected) << "the real server's replies changed";
+  EXPECT_EQ(seen[1], seen[0]) << "our server differs from the real one";
 }

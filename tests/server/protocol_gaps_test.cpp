@@ -605,5 +605,24 @@ TEST(Fixtures, PlayerClangRangeReachesItsCoach) {
   EXPECT_TRUE(to(d, 41).empty());  // only the player's own coach
 }
 
+// ------------------------------------------------------------------ online coach datagrams
+// Recorded from the real rcssserver 19.0.0 (a player and the online coach of team A connected,
+// each datagram sent alone, replies collected for 0.5 s): "(team_names)(eye on)" ->
+// "(ok team_names (team l A))\n"; "(eye on)(team_names)" -> "(ok eye on)"; "(eye off)
+// (team_names)" -> "(ok eye off)". The server runs the first command of the datagram only.
+TEST(OnlineCoach, RunsOnlyTheFirstCommandOfADatagram) {
+  Stadium st(quiet());
+  connect(st, 1, "(init A (version 19))");
+  connect(st, 5, "(init A (version 19))", ServerPort::OnlineCoach);
+  EXPECT_EQ(texts(say(st, 5, "(team_names)(eye on)", ServerPort::OnlineCoach)),
+            std::vector<std::string>{"(ok team_names (team l A))"});
+  EXPECT_EQ(texts(say(st, 5, "(eye on)(team_names)", ServerPort::OnlineCoach)), std::vector<std::string>{"(ok eye on)"});
+  EXPECT_EQ(texts(say(st, 5, "(eye off) (team_names)", ServerPort::OnlineCoach)),
+            std::vector<std::string>{"(ok eye off)"});
+  // A single command is unaffected.
+  EXPECT_EQ(texts(say(st, 5, "(team_names)", ServerPort::OnlineCoach)),
+            std::vector<std::string>{"(ok team_names (team l A))"});
+}
+
 }  // namespace
 }  // namespace gliders::server
