@@ -137,6 +137,9 @@ Result<pid_t> start_team(const NetGameConfig& cfg, const std::string& spec, cons
   o.death_signal = SIGTERM;
   // A start.sh that looks for the gliders binary (team/start.sh does) finds this one.
   if (!std::getenv("GLIDERS_BIN")) o.env["GLIDERS_BIN"] = cfg.exe;
+  // team/start.sh keeps its PID file in GLIDERS_RUN_DIR: the game's own directory, not /tmp (the
+  // runner kills the team by session and never runs kill.sh).
+  if (!std::getenv("GLIDERS_RUN_DIR")) o.env["GLIDERS_RUN_DIR"] = cfg.out;
   std::vector<std::string> argv;
   if (is_team_dir(spec)) {
     o.cwd = fs::absolute(spec).string();

@@ -131,7 +131,8 @@ TEST(RcgToolsE2E, LibrcscReadsOurServerFastModeAndConvertedLogs) {
     const std::string tag = std::to_string(getpid() % 10000) + "_" + std::to_string(compression);
     std::vector<e2e::Session> teams;
     for (const std::string& name : {"L" + tag, "R" + tag}) {
-      teams.emplace_back(e2e::start({"/bin/sh", GLIDERS_SOURCE_DIR "/team/start.sh", "-b", GLIDERS_BIN, "-p",
+      teams.emplace_back(e2e::start({"/usr/bin/env", "GLIDERS_RUN_DIR=" + (dir / "run").string(), "/bin/sh",
+                                     GLIDERS_SOURCE_DIR "/team/start.sh", "-b", GLIDERS_BIN, "-p",
                                      std::to_string(port), "-t", name, "--policy", "base"},
                                     dir / (name + ".out"), true));
       std::this_thread::sleep_for(std::chrono::seconds(2));

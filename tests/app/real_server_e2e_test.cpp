@@ -114,8 +114,10 @@ void expect_game_completed(const fs::path& logs, const std::string& left, const 
   EXPECT_EQ(game->team_r(), right);
 }
 
+// Our team as a competition starts it; its PID file goes to the test's own directory.
 std::vector<std::string> gliders_team(int port, const std::string& name, const fs::path& logs) {
-  return {"/bin/sh", GLIDERS_SOURCE_DIR "/team/start.sh", "-b", GLIDERS_BIN, "-h", "127.0.0.1",
+  return {"/usr/bin/env", "GLIDERS_RUN_DIR=" + (logs / "run").string(), "/bin/sh", GLIDERS_SOURCE_DIR "/team/start.sh",
+          "-b", GLIDERS_BIN, "-h", "127.0.0.1",
           "-p", std::to_string(port), "-P", std::to_string(port + 2), "-t", name, "--log-dir", logs.string()};
 }
 
