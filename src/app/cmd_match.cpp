@@ -3,6 +3,7 @@
 #include <fmt/core.h>
 
 #include <algorithm>
+#include <ctime>
 #include <string>
 #include <thread>
 #include <vector>
@@ -17,8 +18,22 @@
 namespace gliders::app {
 
 namespace {
+// The name prefix rcssserver gives its logs: the start time through log_date_format (a strftime
+// format the user may set, as rcssserver takes it).
+std::string start_time_log_date(const std::string& format) {
+  const std::time_t now = std::time(nullptr);
+  std::tm tm{};
+  localtime_r(&now, &tm);
+  char buf[64];
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wformat-nonliteral"
+  const std::size_t n = std::strftime(buf, sizeof buf, format.c_str(), &tm);
+#pragma GCC diagnostic pop
+  return std::string(buf, n);
+}
+
 struct MatchArgs {
-  std::string left, right, out = ".", date = "20260101000000-";
+  std::string left, right, out = ".", date;  ///< empty: the start time (log_date_format)
   std::uint64_t seed = 1;
   int threads = static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   bool list = false;
@@ -32,13 +47,16 @@ Run add_match(CLI::App& app) {
   CLI::App* sub = app.add_subcommand(
       "match",
       "Play one match in the in-process fast mode (synch mode without sockets or sleeps; same seed and "
-      "teams give byte-identical logs). The log file names and the (result ...) message carry the date "
-      "given by --date (fixed default 20260101000000-), not the wall clock, so the bytes repeat.");
+      "teams give byte-identical logs). The log file names carry the start time, as rcssserver names them "
+      "(or --date); the contents do not depend on it: the (result ...) message carries the fixed date "
+      "202601010000 unless --date gives one, so the bytes repeat.");
   sub->add_option("--left", args->left, "left team (a name in the team registry)");
   sub->add_option("--right", args->right, "right team");
   sub->add_option("--seed", args->seed, "simulator seed (also the hetero player seed)")->capture_default_str();
   sub->add_option("--out", args->out, "directory for the rcg and rcl")->capture_default_str();
-  sub->add_option("--date", args->date, "date prefix of the log names (YYYYmmddHHMMSS-)")->capture_default_str();
+  sub->add_option("--date", args->date,
+                  "date prefix of the log names (YYYYmmddHHMMSS-), also the (result ...) date; default: the start "
+                  "time for the names only");
   sub->add_option("--threads", args->threads,
                   "threads the clients think on within a phase (the logs do not depend on it; default: the cores)")
       ->capture_default_str()
@@ -58,8 +76,6 @@ Run add_match(CLI::App& app) {
     server::MatchConfig cfg = server::MatchConfig::defaults();
     cfg.seed = args->seed;
     cfg.threads = args->threads;
-    cfg.log_date = args->date;
-    if (args->date.size() >= 12) cfg.result_date = args->date.substr(0, 12);
     cfg.sp.game_log_dir = args->out;
     cfg.sp.text_log_dir = args->out;
     auto w = apply_options(args->options, cfg.sp, cfg.pp);
@@ -68,9 +84,15 @@ Run add_match(CLI::App& app) {
       return 2;
     }
     for (const auto& m : *w) fmt::print(stderr, "warning: {}\n", m);
+    if (args->date.empty()) {
+      cfg.log_date = start_time_log_date(cfg.sp.log_date_format);
+    } else {
+      cfg.log_date = args->date;
+      if (args->date.size() >= 12) cfg.result_date = args->date.substr(0, 12);
+    }
     // The log's name (with the score) is known only at the end: the stream goes to a fixed
     // directory first and is moved next to the rcg afterwards.
-    if (args->debug) cfg.debug_dir = cfg.sp.game_log_dir + "/" + args->date + "debug-in-progress";
+    if (args->debug) cfg.debug_dir = cfg.sp.game_log_dir + "/" + cfg.log_date + "debug-in-progress";
     std::vector<agent::TeamAgentStats> think_stats;  // measurement only, printed on stderr
     cfg.observe = [&think_stats](const sim::World&, std::span<const std::unique_ptr<Client>> clients, bool finished) {
       if (finished) think_stats = agent::team_agent_stats(clients);

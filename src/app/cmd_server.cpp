@@ -25,7 +25,34 @@ struct ServerArgs {
   long long seed = -1;
   std::string date;
   bool quiet = false;
+  bool ws_stamp = false;
 };
+
+// rcssserver 20's WebSocket options, taken out of the option list before the 19.0.0 parameter
+// table sees them (they are not in its server_param message nor in the logs).
+Result<void> take_ws_options(std::vector<std::string>& options, gliders::server::UdpServerConfig& cfg) {
+  std::vector<std::string> rest;
+  for (const std::string& o : options) {
+    std::string_view v = o;
+    while (v.starts_with('-')) v.remove_prefix(1);
+    if (v.starts_with("server::ws_port=")) {
+      const std::string n(v.substr(16));
+      char* end = nullptr;
+      const long port = std::strtol(n.c_str(), &end, 10);
+      if (n.empty() || *end != '\0' || port < 0 || port > 65535) return fail(o, 0, "ws_port must be a port number");
+      if (port > 0) cfg.ws_port = static_cast<int>(port);  // 0: off, as rcssserver
+    } else if (v.starts_with("server::ws_allowed_origins=")) {
+      std::string list(v.substr(27));
+      if (list.size() >= 2 && (list.front() == '\'' || list.front() == '"') && list.back() == list.front())
+        list = list.substr(1, list.size() - 2);
+      cfg.ws_allowed_origins = gliders::server::split_origins(list);
+    } else {
+      rest.push_back(o);
+    }
+  }
+  options = std::move(rest);
+  return {};
+}
 
 std::atomic<gliders::server::UdpServer*> g_server{nullptr};
 extern "C" void on_signal(int) {
@@ -39,16 +66,26 @@ Run add_server(CLI::App& app) {
       "server",
       "The simulator over UDP (rcssserver 19 protocol): players and monitors on server::port (6000), "
       "offline coach on server::coach_port (6001), online coaches on server::olcoach_port (6002); "
-      "real-time or server::synch_mode=true; logs as rcssserver (incomplete.rcg renamed at the end).");
+      "real-time or server::synch_mode=true; logs as rcssserver (incomplete.rcg renamed at the end). "
+      "server::ws_port=P adds rcssserver 20's WebSocket monitor port (ws://ADDRESS:P/monitor, the JSON "
+      "monitor protocol with (dispinit version -1)); server::ws_allowed_origins='a,b' limits the browsers' "
+      "origins.");
   sub->add_option("--address", args->address, "address to bind")->capture_default_str();
   sub->add_option("--conf", args->confs, "rcssserver-style conf file(s) (server.conf / player.conf)");
   sub->add_option("--seed", args->seed, "simulator seed (default: the time, as rcssserver)");
   sub->add_option("--date", args->date, "date prefix of the log names (default: start time, log_date_format)");
   sub->add_flag("--quiet", args->quiet, "no progress output");
+  sub->add_flag("--ws-stamp", args->ws_stamp,
+                "benchmarks: every JSON show on the WebSocket port carries \"sent_at\" (Unix ms) for latency figures");
   sub->add_option("options", args->options, "server::NAME=VALUE / player::NAME=VALUE options");
   return [args]() -> int {
     server::UdpServerConfig cfg;
     cfg.address = args->address;
+    cfg.ws_stamp_shows = args->ws_stamp;
+    if (auto ws = take_ws_options(args->options, cfg); !ws) {
+      fmt::print(stderr, "gliders server: {}\n", ws.error().to_string());
+      return 2;
+    }
     ServerParams& sp = cfg.stadium.sp;
     PlayerParams& pp = cfg.stadium.pp;
     for (const auto& path : args->confs) {
@@ -97,6 +134,8 @@ Run add_server(CLI::App& app) {
     if (!args->quiet)
       fmt::print(stderr, "gliders server: {} players/monitors {} trainer {} online coach {} ({})\n", args->address,
                  ports.player, ports.trainer, ports.online_coach, sp.synch_mode ? "synch mode" : "real time");
+    if (ports.ws)
+      fmt::print(stderr, "gliders server: WebSocket monitors at ws://{}:{}/monitor\n", args->address, ports.ws);
     g_server.store(&srv);
     std::signal(SIGINT, on_signal);
     std::signal(SIGTERM, on_signal);

@@ -6,12 +6,15 @@
 #include <cstdio>
 #include <filesystem>
 #include <pthread.h>
+#include <cstdlib>
+#include <memory>
 #include <string>
 #include <thread>
 
 #include "commands.h"
 #include "gliders/log/decision_log.h"
 #include "gliders/log/replay.h"
+#include "gliders/view/live.h"
 #include "gliders/view/reports.h"
 #include "gliders/view/server.h"
 
@@ -20,8 +23,12 @@ namespace gliders::app {
 namespace {
 
 // The converter behind /api/replay for rcg logs: the log module's reader and replay encoder.
+// Its warnings (a log cut by a crash, bad debug lines) go to stderr: the replay is still served.
 Result<void> convert_rcg(const std::filesystem::path& rcg, const std::filesystem::path& out) {
-  return log::convert_rcg_to_replay(rcg.string(), out.string());
+  std::vector<Error> warnings;
+  auto done = log::convert_rcg_to_replay(rcg.string(), out.string(), "", &warnings);
+  for (const Error& w : warnings) fmt::print(stderr, "gliders view: warning: {}\n", w.to_string());
+  return done;
 }
 
 // What convert_rcg reads besides the rcg: the debug stream it attaches (part of the cache key).
@@ -41,6 +48,9 @@ Run add_view(CLI::App& app) {
     std::string cache;
     std::string web;
     int depth = 6;
+    std::string open;
+    std::string live;
+    int live_version = 5;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("view", "Serve the HTML5 log player for the replays and rcg logs in DIR");
@@ -53,6 +63,14 @@ Run add_view(CLI::App& app) {
   sub->add_option("--cache", opt->cache,
                   "Directory for replays converted from rcg logs (default $XDG_CACHE_HOME/gliders/view)");
   sub->add_option("--web", opt->web, "Directory of the player's files (default: found automatically)");
+  sub->add_option("--open", opt->open,
+                  "A log below DIR (relative path) that the bare page / opens on (a redirect to /?replay=REL)");
+  sub->add_option("--live", opt->live,
+                  "HOST:PORT of a running rcssserver 19 (ours or the real one): watch and referee it live in the "
+                  "player (/?live=); this monitor's shows go to the browsers, their referee commands to the server");
+  sub->add_option("--live-version", opt->live_version, "monitor protocol of --live")
+      ->check(CLI::Range(3, 5))
+      ->capture_default_str();
   sub->add_option("--depth", opt->depth, "Directory levels searched below DIR")
       ->check(CLI::Range(1, 64))
       ->capture_default_str();
@@ -64,6 +82,7 @@ Run add_view(CLI::App& app) {
     o.port = opt->port;
     o.max_depth = opt->depth;
     o.conversion_inputs = conversion_inputs;
+    o.open_replay = opt->open;
     o.cache_dir = opt->cache.empty() ? view::default_cache_dir() : std::filesystem::path(opt->cache);
     std::error_code ec;
     o.web_dir = opt->web.empty() ? view::default_web_dir(std::filesystem::read_symlink("/proc/self/exe", ec))
@@ -77,6 +96,20 @@ Run add_view(CLI::App& app) {
     sigaddset(&signals, SIGTERM);
     pthread_sigmask(SIG_BLOCK, &signals, nullptr);
 
+    std::unique_ptr<view::LiveRelay> relay;
+    if (!opt->live.empty()) {
+      const auto colon = opt->live.rfind(':');
+      view::LiveRelayOptions lo;
+      lo.host = colon == std::string::npos ? opt->live : opt->live.substr(0, colon);
+      lo.port = colon == std::string::npos ? 6000 : std::atoi(opt->live.c_str() + colon + 1);
+      lo.version = opt->live_version;
+      relay = std::make_unique<view::LiveRelay>(lo);
+      if (auto r = relay->start(); !r) {
+        fmt::print(stderr, "gliders view: {}\n", r.error().to_string());
+        return 1;
+      }
+      o.live = relay.get();
+    }
     view::Server server(o, convert_rcg);
     auto port = server.bind();
     if (!port) {
@@ -86,13 +119,20 @@ Run add_view(CLI::App& app) {
     fmt::print("gliders view: serving {} at http://{}:{}/ (player files {}, cache {})\n",
                std::filesystem::weakly_canonical(o.root, ec).string(), o.host, *port, o.web_dir.string(),
                o.cache_dir.string());
+    if (!o.open_replay.empty())
+      fmt::print("gliders view: the page opens on {}: http://{}:{}{}\n", o.open_replay, o.host, *port,
+                 view::player_url(o.open_replay));
+    if (relay)
+      fmt::print("gliders view: live from {} (monitor protocol {}) at http://{}:{}/?live=\n", opt->live,
+                 opt->live_version, o.host, *port);
     if (auto reports = view::list_reports(o.root, o.max_depth, o.cache_dir); reports && !reports->empty())
       fmt::print("gliders view: {} tournament report(s) at http://{}:{}/reports\n", reports->size(), o.host, *port);
     std::fflush(stdout);
 
-    std::thread watcher([&server, signals] {
+    std::thread watcher([&server, &relay, signals] {
       int sig = 0;
       sigwait(&signals, &sig);
+      if (relay) relay->stop();  // ends the event streams, which would hold the server's workers
       server.stop();
     });
     auto ran = server.run();

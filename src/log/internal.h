@@ -33,7 +33,9 @@ using log::write_file;
 
 /// Readers per format family. `data` is decompressed; they fill `out.game` and set out.error
 /// on the first bad record.
-void read_binary(std::string_view data, Format format, std::string_view where, ReadOutcome& out);
+/// `records_end`: no record starts at or after it (a trailing NUL run); the default is the end.
+void read_binary(std::string_view data, Format format, std::string_view where, ReadOutcome& out,
+                 std::size_t records_end = std::string_view::npos);
 void read_text(std::string_view data, Format format, std::string_view where, ReadOutcome& out);
 void read_json(std::string_view data, std::string_view where, ReadOutcome& out);
 

@@ -104,26 +104,77 @@ std::optional<Format> detect_format(std::string_view d) {
   return std::nullopt;
 }
 
+namespace {
+// A server that dies leaves its log padded with NUL bytes (the file system had reserved the
+// blocks, the data never came): the log ends where that run starts. NULs never occur in text
+// or JSON logs; in binary ones they are the filler records of mode 0.
+std::size_t nul_run_start(std::string_view d) {
+  const std::size_t last = d.find_last_not_of('\0');
+  return last == std::string_view::npos ? 0 : last + 1;
+}
+
+std::string nul_note(std::string_view where, std::size_t at, std::size_t count, std::string_view what) {
+  return std::string(where) + ":" + std::to_string(at) + ": " + std::string(what) + " ends in " + std::to_string(count) +
+         " NUL bytes (a server that stopped without closing its log); the complete part before them is read";
+}
+}  // namespace
+
 ReadOutcome read_rcg_partial(std::string_view bytes, std::string_view where) {
   ReadOutcome out;
   std::string inflated;
-  const std::string_view data = detail::plain_text(bytes, where, inflated, out.error);
+  std::optional<Error> gz_error;
+  std::optional<std::string> cut_note;  // set when the input is cut by a run of NULs
+  std::string_view data = bytes;
+  if (detail::is_gzip(bytes)) {
+    auto r = detail::gunzip(bytes, where, &inflated);
+    if (r) {
+      inflated = std::move(*r);
+    } else if (const std::size_t z = nul_run_start(bytes); z < bytes.size()) {
+      // The compressed stream itself is cut by the NUL run. Inflating the NULs may make up
+      // bytes before zlib notices, so only what comes before them is inflated.
+      (void)detail::gunzip(bytes.substr(0, z), where, &inflated);
+      cut_note = nul_note(where, z, bytes.size() - z, "the gzip stream") + " (" + std::to_string(inflated.size()) +
+                 " bytes inflated)";
+    } else {
+      gz_error = r.error();
+    }
+    data = inflated;
+  }
   const auto fmt = detect_format(data);
   if (!fmt) {
-    if (!out.error) out.error = Error{std::string(where), 0, "unknown game log format (not ULG2-6, v1 binary or JSON)"};
+    out.error = gz_error ? *gz_error : Error{std::string(where), 0, "unknown game log format (not ULG2-6, v1 binary or JSON)"};
     return out;
   }
   out.game.format = *fmt;
-  const auto gz_error = out.error;
-  out.error.reset();
+  const bool binary = *fmt == Format::V1 || *fmt == Format::V2 || *fmt == Format::V3;
+  std::size_t records_end = data.size();
+  if (const std::size_t z = nul_run_start(data); z < data.size()) {
+    if (!cut_note) cut_note = nul_note(where, z, data.size() - z, "the log");
+    if (binary)
+      records_end = z;  // the record reaching into the run is read; none starts inside it
+    else
+      data = data.substr(0, z);
+  }
   switch (*fmt) {
     case Format::V1:
     case Format::V2:
-    case Format::V3: detail::read_binary(data, *fmt, where, out); break;
+    case Format::V3: detail::read_binary(data, *fmt, where, out, records_end); break;
     case Format::V4:
     case Format::V5:
     case Format::V6: detail::read_text(data, *fmt, where, out); break;
     case Format::Json: detail::read_json(data, where, out); break;
+  }
+  if (cut_note) {
+    // Only the record that the cut went through may be bad: the last line of a text or JSON
+    // log, a record running past the end of a binary one. Anything earlier stays an error.
+    const std::size_t last_line = data.empty() ? 0 : data.rfind('\n', data.size() - 1);
+    const std::size_t tail_from = binary || last_line == std::string_view::npos ? 0 : last_line + 1;
+    if (out.error && (binary ? out.error->what.starts_with("truncated") : out.error->offset >= tail_from)) {
+      if (out.error->offset < data.size())
+        *cut_note += "; the record cut at offset " + std::to_string(out.error->offset) + " is dropped";
+      out.error.reset();
+    }
+    out.game.warnings.push_back(std::move(*cut_note));
   }
   // A gzip error is the root cause; report it first, naming the record error too.
   if (gz_error) {

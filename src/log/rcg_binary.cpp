@@ -31,6 +31,8 @@ constexpr std::size_t kShortShow2Size = 1428;  // ball_t 16 + 22 player_t + time
 struct Cursor {
   std::string_view d;
   std::size_t base = 0;  // offset of d[0] in the file
+  std::size_t end = std::string_view::npos;  // no record starts at or after it
+  bool more(std::size_t off) const { return off < d.size() && off < end; }
   bool has(std::size_t off, std::size_t n) const { return off + n <= d.size(); }
   std::int16_t s16(std::size_t off) const {
     return static_cast<std::int16_t>((static_cast<unsigned char>(d[off]) << 8) | static_cast<unsigned char>(d[off + 1]));
@@ -275,7 +277,7 @@ Frame decode_showinfo(const Cursor& c, std::size_t at, int& pmode, TeamRecord& t
 void read_v1(const Cursor& c, std::string_view where, ReadOutcome& out) {
   Builder b(out.game);
   std::size_t off = 0;
-  for (; off + kDispInfoSize <= c.d.size(); off += kDispInfoSize) {
+  for (; off + kDispInfoSize <= c.d.size() && c.more(off); off += kDispInfoSize) {
     const int mode = c.s16(off);
     if (mode == kShow) {
       int pm = 0;
@@ -292,7 +294,7 @@ void read_v1(const Cursor& c, std::string_view where, ReadOutcome& out) {
     }
   }
   b.finish();
-  if (off != c.d.size())
+  if (c.more(off))
     out.error = Error{std::string(where), off,
                       "truncated dispinfo record (" + std::to_string(c.d.size() - off) + " of 2052 bytes)"};
 }
@@ -308,7 +310,7 @@ void read_v2_v3(const Cursor& c, int version, std::string_view where, ReadOutcom
   const auto truncated = [&](std::size_t at, const char* what) {
     out.error = Error{std::string(where), at, std::string("truncated ") + what + " record"};
   };
-  while (off < c.d.size()) {
+  while (c.more(off)) {
     const std::size_t rec = off;
     if (!c.has(off, 2)) {
       truncated(rec, "mode");
@@ -404,8 +406,9 @@ void read_v2_v3(const Cursor& c, int version, std::string_view where, ReadOutcom
 
 }  // namespace
 
-void read_binary(std::string_view data, Format format, std::string_view where, ReadOutcome& out) {
-  Cursor c{data};
+void read_binary(std::string_view data, Format format, std::string_view where, ReadOutcome& out,
+                 std::size_t records_end) {
+  Cursor c{data, 0, records_end};
   switch (format) {
     case Format::V1:
       out.game.version = 1;

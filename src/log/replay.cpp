@@ -743,6 +743,9 @@ Result<void> convert_rcg_to_replay(const std::string& in, const std::string& out
                                    std::vector<Error>* warnings) {
   auto g = read_rcg(in);
   if (!g) return tl::unexpected(g.error());
+  // The reader's warnings (e.g. a log cut by a crash) name their own place: file and offset.
+  if (warnings)
+    for (const std::string& w : g->warnings) warnings->push_back(Error{"", 0, w});
   const auto slash = in.find_last_of('/');
   const std::string name = slash == std::string::npos ? in : in.substr(slash + 1);
   Replay replay = make_replay(*g, name);

@@ -13,11 +13,13 @@
 #include <deque>
 #include <filesystem>
 #include <map>
+#include <set>
 #include <utility>
 
 #include "gliders/core/player_type.h"
 #include "gliders/core/rng.h"
 #include "gliders/core/sexp.h"
+#include "gliders/log/monitor_json.h"
 #include "gliders/log/rcg.h"
 #include "gliders/log/rcg_writer.h"
 #include "gliders/server/compression.h"
@@ -135,6 +137,7 @@ struct Stadium::Impl {
   std::array<std::string, 2> coach_name{};
   std::optional<Endpoint> trainer_ep;
   std::vector<Endpoint> monitors;
+  std::set<Endpoint> websockets;  ///< connections of the WebSocket monitor port (mark_websocket)
   std::vector<Fresh> fresh;
   Rng recv_rng;
 
@@ -191,8 +194,14 @@ struct Stadium::Impl {
   }
   /// Monitor::sendMsg: a board message to this monitor only.
   void board_to(Endpoint m, const std::string& text) {
-    send(m, "(msg " + std::to_string(w().time) + " 1 \"" + text + "\")");
+    const auto it = conns.find(m);
+    if (it != conns.end() && json_monitor(it->second))
+      send(m, log::monitor_msg_json(w().time, w().stoppage_time, 1, text));
+    else
+      send(m, "(msg " + std::to_string(w().time) + " 1 \"" + text + "\")");
   }
+  /// rcssserver 20's JSON monitor protocol ((dispinit version -1), WebSocket only).
+  static bool json_monitor(const Conn& c) { return c.kind == ClientKind::Monitor && c.version < 0; }
   void send_player(int index, std::string text) {
     if (index < 0 || index >= sim::kNumPlayers) return;
     if (const auto& ep = player_ep[static_cast<std::size_t>(index)]) send(*ep, std::move(text));
@@ -210,7 +219,7 @@ struct Stadium::Impl {
     }
   }
   void board(const std::string& text) {
-    for (Endpoint m : monitors) send(m, "(msg " + std::to_string(w().time) + " 1 \"" + text + "\")");
+    for (Endpoint m : monitors) board_to(m, text);
   }
 
   // ---------------------------------------------------------------- logs
@@ -356,8 +365,14 @@ struct Stadium::Impl {
 
   void send_monitor_show(const log::Frame& f) {
     const sim::World& W = s.w_;
+    std::string json;  // rendered once for every JSON monitor
     for (Endpoint m : monitors) {
       const Conn& c = conns.at(m);
+      if (json_monitor(c)) {
+        if (json.empty()) json = log::monitor_show_json(f, sim::play_mode_name(W.mode), team_record());
+        send(m, json);
+        continue;
+      }
       const int v = c.version >= 5 ? 6 : c.version >= 4 ? 5 : 4;
       std::string show = log::format_show(f, v);
       // "(show T ((b)..." -> "(show T (pm M) (tm L R LS RS) ((b)..."
@@ -377,11 +392,12 @@ struct Stadium::Impl {
   std::string side_part(int team) const {
     const sim::Team& t = s.w_.teams[static_cast<std::size_t>(team)];
     std::string out = t.name.empty() ? "null" : t.name;
-    if (!coach_name[static_cast<std::size_t>(team)].empty()) out += "_" + coach_name[static_cast<std::size_t>(team)];
-    out += "_" + std::to_string(t.score);
+    // += '_' then the part: "_" + string trips g++ 12's -Wrestrict false positive here.
+    if (!coach_name[static_cast<std::size_t>(team)].empty()) (out += '_') += coach_name[static_cast<std::size_t>(team)];
+    (out += '_') += std::to_string(t.score);
     const sim::Team& o = s.w_.teams[static_cast<std::size_t>(1 - team)];
     if (t.score == o.score && (t.penalty_score + t.penalty_miss) > 0 && (o.penalty_score + o.penalty_miss) > 0)
-      out += "_" + std::to_string(t.penalty_score);
+      (out += '_') += std::to_string(t.penalty_score);
     return out;
   }
 
@@ -561,16 +577,23 @@ struct Stadium::Impl {
       send(ep, "(error no_more_monitor)");
       return true;
     }
-    if (!(version >= 3.0 && version < 6.0)) {  // (int)version in 3..5 (NaN fails too)
+    // -1 is JSON, served over WebSocket only (rcssserver 20; 19.0.0 has no JSON monitor).
+    const bool json = version == -1.0 && websockets.count(ep) != 0;
+    if (!json && !(version >= 3.0 && version < 6.0)) {  // (int)version in 3..5 (NaN fails too)
       send(ep, "(error illegal_client_version)");
       return true;
     }
     accept(ep, ClientKind::Monitor, static_cast<int>(monitors.size()), version);
     monitors.push_back(ep);
-    send(ep, server_param_message(w().sp, kLogParamVersion));
-    send(ep, player_param_message(w().pp, kLogParamVersion));
+    const auto params = [json](std::string message) {
+      if (!json) return message;
+      auto j = log::param_message_json(message);
+      return j ? std::move(*j) : message;
+    };
+    send(ep, json ? log::server_param_json(w().sp) : server_param_message(w().sp, kLogParamVersion));
+    send(ep, json ? log::player_param_json(w().pp) : player_param_message(w().pp, kLogParamVersion));
     for (int i = 0; i < w().num_types; ++i)
-      send(ep, player_type_message(w().types[static_cast<std::size_t>(i)], kLogParamVersion));
+      send(ep, params(player_type_message(w().types[static_cast<std::size_t>(i)], kLogParamVersion)));
     return true;
   }
 
@@ -1331,7 +1354,10 @@ void Stadium::receive(Endpoint from, ServerPort port, bool own_socket, std::stri
 
 void Stadium::receive_phase() { impl_->receive_phase(); }
 
+void Stadium::mark_websocket(Endpoint ep) { impl_->websockets.insert(ep); }
+
 void Stadium::disconnect(Endpoint ep) {
+  impl_->websockets.erase(ep);
   auto it = impl_->conns.find(ep);
   if (it == impl_->conns.end()) return;
   Conn& c = it->second;

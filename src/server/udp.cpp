@@ -2,6 +2,7 @@
 #include "gliders/server/udp.h"
 
 #include "gliders/server/compression.h"
+#include "ws_gateway.h"
 
 #include <poll.h>
 
@@ -27,6 +28,8 @@ struct UdpServer::Impl {
   std::map<Endpoint, udp::socket*> shared_of;  ///< the shared socket a client last wrote to
   std::map<Endpoint, std::unique_ptr<udp::socket>> own;
   Endpoint next_id = 1;
+  std::unique_ptr<WsGateway> ws;  ///< the WebSocket monitor port, when configured
+  int ws_port = 0;
   std::vector<char> buf = std::vector<char>(65536);
 
   explicit Impl(UdpServerConfig c) : cfg(std::move(c)) {}
@@ -69,6 +72,7 @@ struct UdpServer::Impl {
     read(player, ServerPort::Player, false, 0);
     read(olcoach, ServerPort::OnlineCoach, false, 0);
     read(trainer, ServerPort::Trainer, false, 0);
+    if (ws) n += drain_websocket();
     for (auto& [id, s] : own) {
       const ClientKind k = st->kind_of(id);
       read(*s, k == ClientKind::OnlineCoach ? ServerPort::OnlineCoach
@@ -79,8 +83,32 @@ struct UdpServer::Impl {
     return n;
   }
 
+  /// WebSocket monitors: only a monitor init reaches the Stadium from an unknown connection
+  /// (no player over this port); messages go in as datagrams of the player port.
+  int drain_websocket() {
+    int n = 0;
+    for (WsEvent& e : ws->take_events()) {
+      if (e.kind == WsEvent::Kind::Opened) {
+        st->mark_websocket(e.ep);
+      } else if (e.kind == WsEvent::Kind::Closed) {
+        st->disconnect(e.ep);
+      } else if (!st->has_client(e.ep) && !e.text.starts_with("(dispinit")) {
+        ws->send(e.ep, "(error unknown_command)");
+      } else {
+        e.text.push_back('\0');
+        st->receive(e.ep, ServerPort::Player, st->has_client(e.ep), e.text);
+        ++n;
+      }
+    }
+    return n;
+  }
+
   void flush() {
     for (Datagram& d : st->take_outgoing()) {
+      if (ws && ws->owns(d.to)) {
+        ws->send(d.to, std::move(d.text));
+        continue;
+      }
       auto a = addr.find(d.to);
       if (a == addr.end()) continue;
       udp::socket* s = nullptr;
@@ -120,6 +148,7 @@ struct UdpServer::Impl {
     std::vector<pollfd> fds;
     for (udp::socket* s : {&player, &olcoach, &trainer}) fds.push_back({s->native_handle(), POLLIN, 0});
     for (auto& [id, s] : own) fds.push_back({s->native_handle(), POLLIN, 0});
+    if (ws) fds.push_back({ws->wake_fd(), POLLIN, 0});
     ::poll(fds.data(), fds.size(), ms);
   }
 };
@@ -140,16 +169,30 @@ Result<void> UdpServer::bind() {
   o.sp.olcoach_port = I.olcoach.local_endpoint().port();
   o.warn_unterminated = true;
   I.st = std::make_unique<Stadium>(std::move(o));
+  if (I.cfg.ws_port) {
+    WsGatewayOptions wo;
+    wo.address = I.cfg.address;
+    wo.port = *I.cfg.ws_port;
+    wo.allowed_origins = I.cfg.ws_allowed_origins;
+    wo.stamp_shows = I.cfg.ws_stamp_shows;
+    // Endpoints apart from the UDP ones, which count up from 1.
+    I.ws = std::make_unique<WsGateway>(std::move(wo), Endpoint{1} << 62);
+    auto port = I.ws->start();
+    if (!port) return tl::unexpected(port.error());
+    I.ws_port = *port;
+  }
   return {};
 }
 
 UdpPorts UdpServer::ports() const {
   const Impl& I = *impl_;
   if (!I.st) return {};
-  return {I.st->world().sp.port, I.st->world().sp.coach_port, I.st->world().sp.olcoach_port};
+  return {I.st->world().sp.port, I.st->world().sp.coach_port, I.st->world().sp.olcoach_port, I.ws_port};
 }
 
 const Stadium& UdpServer::stadium() const { return *impl_->st; }
+
+std::uint64_t UdpServer::ws_dropped_shows() const { return impl_->ws ? impl_->ws->stats().dropped : 0; }
 
 Result<LogPaths> UdpServer::run() {
   Impl& I = *impl_;

@@ -8,6 +8,8 @@
 #include <sstream>
 #include <thread>
 
+#include "gliders/view/live.h"
+#include "gliders/view/reports.h"
 #include "gliders/view/server.h"
 #include "report_routes.h"
 
@@ -93,13 +95,37 @@ struct Server::Impl {
     return cached;
   }
 
+  void add_live_routes() {
+    LiveRelay* live = options.live;
+    http.Get("/api/live/events", [live](const httplib::Request&, httplib::Response& res) {
+      auto sub = live->subscribe();
+      res.set_header("Cache-Control", "no-store");
+      res.set_chunked_content_provider("text/event-stream", [live, sub](std::size_t, httplib::DataSink& sink) {
+        if (live->stopped()) return false;
+        std::string chunk;
+        for (const std::string& m : live->next(*sub, std::chrono::milliseconds(500))) chunk += "data: " + m + "\n\n";
+        // A comment line when idle: a browser that left is noticed by the failed write.
+        if (chunk.empty()) chunk = ": idle\n\n";
+        return sink.write(chunk.data(), chunk.size());
+      });
+    });
+    http.Post("/api/live/command", [this, live](const httplib::Request& req, httplib::Response& res) {
+      if (!live->command(req.body)) return send_error(res, 400, "not a monitor command");
+      res.status = 204;
+    });
+  }
+
   void setup_routes() {
     add_report_routes(http, options);  // /reports, /report/... (reports.h)
-    http.Get("/", [this](const httplib::Request&, httplib::Response& res) { serve_static("index.html", res); });
+    http.Get("/", [this](const httplib::Request& req, httplib::Response& res) {
+      if (!options.open_replay.empty() && req.params.empty()) return res.set_redirect(player_url(options.open_replay), 302);
+      serve_static("index.html", res);
+    });
     http.Get("/index.html", [this](const httplib::Request&, httplib::Response& res) { serve_static("index.html", res); });
     http.Get(R"(/((?:src|css)/.+))", [this](const httplib::Request& req, httplib::Response& res) {
       serve_static(req.matches[1].str(), res);
     });
+    if (options.live) add_live_routes();
     http.Get("/api/list", [this](const httplib::Request&, httplib::Response& res) {
       auto logs = list_logs(options.root, options.max_depth, options.cache_dir);
       if (!logs) return send_error(res, 500, logs.error().to_string());

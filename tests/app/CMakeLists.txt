@@ -10,3 +10,11 @@ target_link_libraries(app_player_debug_e2e_test PRIVATE gliders_log SQLite::SQLi
 target_compile_definitions(app_player_debug_e2e_test PRIVATE GLIDERS_BIN="$<TARGET_FILE:gliders>")
 add_dependencies(app_player_debug_e2e_test gliders)
 gtest_discover_tests(app_player_debug_e2e_test PROPERTIES LABELS e2e TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+
+# `gliders match` log names: the start time unless --date, the same bytes either way.
+add_executable(app_match_date_e2e_test match_date_e2e_test.cpp ${CMAKE_SOURCE_DIR}/tests/tournament/e2e_support.cpp)
+target_include_directories(app_match_date_e2e_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/tournament)
+target_link_libraries(app_match_date_e2e_test PRIVATE gliders_log SQLite::SQLite3 GTest::gtest_main gliders_warnings)
+target_compile_definitions(app_match_date_e2e_test PRIVATE GLIDERS_BIN="$<TARGET_FILE:gliders>")
+add_dependencies(app_match_date_e2e_test gliders)
+gtest_discover_tests(app_match_date_e2e_test PROPERTIES LABELS e2e TIMEOUT 120 DISCOVERY_TIMEOUT 60)

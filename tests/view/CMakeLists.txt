@@ -37,3 +37,12 @@ if(TARGET gliders_tournament)
     GTest::gtest_main Threads::Threads gliders_warnings)
   gtest_discover_tests(view_report_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endif()
+
+# The live relay of `gliders view --live` against our UDP server in-process (e2e: sockets, a
+# short synch-mode game without players).
+if(TARGET gliders_server)
+  add_executable(view_live_tests live_relay_e2e_test.cpp)
+  target_link_libraries(view_live_tests PRIVATE gliders_view gliders_server gliders_log PkgConfig::HTTPLIB
+    nlohmann_json::nlohmann_json GTest::gtest_main Threads::Threads gliders_warnings)
+  gtest_discover_tests(view_live_tests PROPERTIES LABELS e2e TIMEOUT 120 DISCOVERY_TIMEOUT 60)
+endif()

@@ -34,6 +34,7 @@ class ServerTest : public ::testing::Test {
     o.web_dir = outer_.path() / "web";
     o.cache_dir = outer_.path() / "cache";
     o.port = 0;
+    adjust(o);
     // As `gliders view`: the debug stream directory next to a log feeds its conversion.
     o.conversion_inputs = [](const fs::path& rcg) {
       const fs::path stream = rcg.parent_path() / (rcg.stem().string() + ".debug");
@@ -54,6 +55,8 @@ class ServerTest : public ::testing::Test {
     server_->stop();
     if (thread_.joinable()) thread_.join();
   }
+
+  virtual void adjust(ServerOptions&) {}
 
   httplib::Result get(const std::string& path) {
     httplib::Client c("127.0.0.1", port_);
@@ -85,6 +88,23 @@ TEST_F(ServerTest, ServesThePlayerFiles) {
   auto other = get("/package.json");
   ASSERT_TRUE(other);
   EXPECT_EQ(other->status, 404);
+}
+
+// scripts/main: the page opens on the match just played; the player's own URLs still work.
+class OpeningServerTest : public ServerTest {
+  void adjust(ServerOptions& o) override { o.open_replay = "games/one b.rcg"; }
+};
+
+TEST_F(OpeningServerTest, RedirectsTheBarePageToTheMatch) {
+  auto bare = get("/");
+  ASSERT_TRUE(bare);
+  EXPECT_EQ(bare->status, 302);
+  // httplib's client percent-decodes Location (player_url's encoding: reports_test).
+  EXPECT_EQ(bare->get_header_value("Location"), "/?replay=games/one b.rcg");
+  auto chosen = get("/?replay=ready" + kReplayExtensions.front());
+  ASSERT_TRUE(chosen);
+  EXPECT_EQ(chosen->status, 200);
+  EXPECT_NE(chosen->body.find("<title>player</title>"), std::string::npos);
 }
 
 TEST_F(ServerTest, ListsReplaysAndLogs) {

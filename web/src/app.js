@@ -31,6 +31,7 @@ export class App {
     this.lastTs = null;
     this.loadSeq = 0;
     this.firstFrameMs = null;
+    this.showListeners = new Set(); // called with the new model after show() (live_ui.js)
     this.buildHelp();
     this.bind();
   }
@@ -185,9 +186,10 @@ export class App {
     }
   }
 
-  show(replay, path = '') {
+  /// `model`: a ready model of `replay` (live.js's LiveModel); by default a ReplayModel.
+  show(replay, path = '', model = null) {
     if (this.model) this.model.pause();
-    this.model = new ReplayModel(replay);
+    this.model = model || new ReplayModel(replay);
     this.model.onChange(() => { this.dirty = true; });
     this.el.select.value = path;
     this.el.seek.max = String(this.model.last);
@@ -199,6 +201,7 @@ export class App {
     this.buildMarks();
     this.dirty = true;
     this.syncControls();
+    for (const fn of this.showListeners) fn(this.model);
   }
 
   buildMarks() {
@@ -244,7 +247,15 @@ export class App {
   frame(ts) {
     if (this.lastTs !== null && this.model) this.model.tick(Math.min(250, ts - this.lastTs));
     this.lastTs = ts;
-    if (!this.model) return;
+    if (!this.model) {
+      if (!this.dirty) return;
+      this.dirty = false;
+      this.resize();
+      this.renderer.drawEmpty(); // the pitch, until a log is chosen
+      this.el.canvas.dataset.empty = '1';
+      return;
+    }
+    delete this.el.canvas.dataset.empty;
     const playing = this.model.playing;
     if (!this.dirty && !playing) return;
     this.dirty = false;

@@ -1,6 +1,7 @@
 // Entry point of the page: starts the app, fills the log list and, with ?replay=PATH in the
 // URL, opens that log at once.
 import { App } from './app.js';
+import { mountLive } from './live_ui.js';
 
 const app = new App({
   document,
@@ -17,3 +18,10 @@ const wanted = new URLSearchParams(location.search).get('replay');
 // Both requests at once: the replay does not wait for the list.
 if (wanted) app.load(wanted);
 app.loadList();
+
+// Live mode (live_ui.js): the connect box, ?live=HOST:PORT (or ?live= for gliders view --live).
+window.glidersLive = mountLive(app, {
+  WebSocket: window.WebSocket, EventSource: window.EventSource, fetch: (url, init) => fetch(url, init),
+  setTimeout: (fn, ms) => setTimeout(fn, ms), clearTimeout: (id) => clearTimeout(id), location,
+  wallNow: () => performance.timeOrigin + performance.now(),
+});

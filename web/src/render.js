@@ -90,6 +90,15 @@ export class Renderer {
     this.drawBall(ctx, cam, state.ball, model.params);
   }
 
+  /// Just the pitch: the page before (or without) a log.
+  drawEmpty() {
+    const dpr = this.dpr || 1;
+    this.ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    this.camera.update({ x: 0, y: 0, vx: 0, vy: 0 });
+    this.drawField(this.ctx, this.camera);
+    this.overlayItems = [];
+  }
+
   drawField(ctx, cam) {
     const s = cam.scale;
     ctx.fillStyle = COLORS.outer;

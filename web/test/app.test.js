@@ -178,6 +178,18 @@ describe('App in a page', () => {
     app = new App({ document, window, fetch, now: () => 123, raf: (fn) => rafs.push(fn) });
   });
 
+  it('draws the pitch before a log is chosen', () => {
+    app.frame(0);
+    const c = document.getElementById('field');
+    expect(c.dataset.empty).toBe('1');
+    const calls = app.renderer.ctx.calls.map((k) => k[0]);
+    expect(calls).toContain('fillRect');
+    expect(calls).toContain('arc'); // centre circle, corner arcs
+    const n = app.renderer.ctx.calls.length;
+    app.frame(16); // nothing changed: nothing drawn again
+    expect(app.renderer.ctx.calls.length).toBe(n);
+  });
+
   it('lists the logs in the drop-down', async () => {
     const logs = await app.loadList();
     expect(logs).toHaveLength(2);

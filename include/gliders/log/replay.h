@@ -119,7 +119,8 @@ std::string replay_to_text(const Replay& replay);
 /// Reads an rcg (any format, plain or gzip) and writes its replay to `out`. The decision debug
 /// stream is attached (section 0x41) from `decisions` (a .jsonl file or a directory of them)
 /// or, when that is empty, from the stream next to the rcg (decision_log.h); bad debug lines
-/// are skipped and reported in `warnings` (may be null).
+/// are skipped and reported in `warnings` (may be null), with the reader's warnings (such as a
+/// log cut by a crashed server: its complete part is converted).
 Result<void> convert_rcg_to_replay(const std::string& in, const std::string& out,
                                    const std::string& decisions = {}, std::vector<Error>* warnings = nullptr);
 

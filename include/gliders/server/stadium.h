@@ -92,6 +92,10 @@ class Stadium {
   void receive_phase();
   /// The remote end went away (socket error): the client is disabled and removed.
   void disconnect(Endpoint ep);
+  /// `ep` is a connection of the WebSocket monitor port (rcssserver 20's server::ws_port):
+  /// its `(dispinit version -1)` is accepted and served the JSON monitor protocol
+  /// (log/monitor_json.h); over UDP -1 stays refused, as rcssserver 19 refuses it.
+  void mark_websocket(Endpoint ep);
 
   // ---- time ----
   /// One 10 ms tick of the virtual clock (see the header comment).

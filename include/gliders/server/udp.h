@@ -6,7 +6,9 @@
 #include <atomic>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "gliders/core/error.h"
 #include "gliders/server/stadium.h"
@@ -18,10 +20,20 @@ struct UdpServerConfig {
   StadiumOptions stadium;   ///< ports from stadium.sp.port / coach_port / olcoach_port (0 = ephemeral)
   int think_timeout_ms = 1250;
   bool print_progress = false;  ///< "Someone missed a cycle at T" etc. on stderr
+  /// WebSocket monitor port on `address` (rcssserver 20's server::ws_port, ws://ADDR:P/monitor);
+  /// nullopt = none, 0 = any free port.
+  std::optional<int> ws_port;
+  std::vector<std::string> ws_allowed_origins;  ///< empty = any (see WsGatewayOptions)
+  bool ws_stamp_shows = false;  ///< benchmarks: "sent_at" in every JSON show (WsGatewayOptions)
 };
+
+/// server::ws_allowed_origins: "a, b,c" → {"a", "b", "c"} (blanks and tabs around each item
+/// trimmed, empty items skipped).
+std::vector<std::string> split_origins(const std::string& list);
 
 struct UdpPorts {
   int player = 0, trainer = 0, online_coach = 0;
+  int ws = 0;  ///< the WebSocket monitor port, 0 = none
 };
 
 class UdpServer {
@@ -36,6 +48,8 @@ class UdpServer {
   /// Thread- and signal-safe.
   void request_stop() { stop_.store(true); }
   const Stadium& stadium() const;
+  /// Show messages the WebSocket port dropped for browsers that read too slowly.
+  std::uint64_t ws_dropped_shows() const;
 
   struct Impl;
 

@@ -16,6 +16,8 @@ namespace gliders::view {
 
 namespace fs = std::filesystem;
 
+class LiveRelay;  // live.h
+
 /// What a file under the served directory is, judged by its name.
 enum class FileKind { Other, Replay, Rcg };
 
@@ -64,14 +66,21 @@ struct ServerOptions {
   int port = 8080;      ///< 0 picks a free port
   int max_depth = 6;    ///< directory levels searched below root
   ConversionInputs conversion_inputs;  ///< part of the cache key of each rcg (none when unset)
+  /// When set (a path below root), GET / without a query redirects to the player on it
+  /// (/?replay=REL): scripts/main opens the page on the match it has just played.
+  std::string open_replay;
+  /// `gliders view --live`: the relay behind /api/live/events (server-sent events, one JSON
+  /// monitor message each) and POST /api/live/command (a monitor command); null = no live routes.
+  LiveRelay* live = nullptr;
 };
 
 /// The HTTP server. Routes:
-///   GET /                    → web_dir/index.html
+///   GET /                    → web_dir/index.html (or a redirect to /?replay=open_replay)
 ///   GET /src/*, /css/*       → the player's modules and style sheets
 ///   GET /api/list            → {"root": name, "logs": [{"path","kind":"replay"|"rcg","bytes"}]}
 ///   GET /api/replay?path=REL → the replay bytes (rcg converted and cached first)
 ///   GET /reports, /report/REL → tournament reports and their replay links (reports.h)
+///   GET /api/live/events, POST /api/live/command → the live relay (live.h), when set
 /// Bad paths get 403, missing files 404, failed conversions 500 with a text body.
 class Server {
  public:

@@ -1,0 +1,177 @@
+// The WebSocket monitor port (rcssserver 20's server::ws_port) of the UDP runner, end to end on
+// 127.0.0.1 with a Boost.Beast client: the JSON monitor protocol, a referee command, refused
+// upgrades (path, origin), and a browser that never reads (frames dropped, the game goes on).
+// asio's inlined scheduler code trips -Wnull-dereference under -O3 (not our code).
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+#include <gtest/gtest.h>
+
+#include <boost/asio.hpp>
+#include <boost/beast/core.hpp>
+#include <boost/beast/websocket.hpp>
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <thread>
+
+#include "gliders/server/udp.h"
+#include "udp_test_support.h"
+
+namespace gliders::server {
+namespace {
+
+namespace beast = boost::beast;
+namespace websocket = beast::websocket;
+namespace net = boost::asio;
+using tcp = net::ip::tcp;
+using nlohmann::json;
+
+// A synch-mode server without players: auto mode kicks off after connect_wait, the game runs
+// as fast as the loop turns, time_over after two short halves.
+UdpServerConfig ws_config(int half_time) {
+  UdpServerConfig cfg = testing::loopback_server_config(true, 5);
+  ServerParams& sp = cfg.stadium.sp;
+  sp.half_time = half_time;
+  sp.nr_extra_halfs = 0;
+  sp.penalty_shoot_outs = false;
+  sp.connect_wait = 20;
+  sp.kick_off_wait = 5;
+  sp.game_over_wait = 5;
+  sp.game_logging = false;
+  sp.text_logging = false;
+  cfg.stadium.write_logs = false;
+  cfg.ws_port = 0;
+  cfg.ws_allowed_origins = {"http://allowed.example"};
+  return cfg;
+}
+
+struct RunningServer {
+  UdpServer srv;
+  std::thread thread;
+  explicit RunningServer(UdpServerConfig cfg) : srv(std::move(cfg)) {}
+  bool start() {
+    if (!srv.bind()) return false;
+    thread = std::thread([this] { (void)srv.run(); });
+    return true;
+  }
+  ~RunningServer() {
+    srv.request_stop();
+    if (thread.joinable()) thread.join();
+  }
+};
+
+struct WsClient {
+  net::io_context io;
+  websocket::stream<tcp::socket> ws{io};
+  beast::error_code connect(int port, const std::string& path, const std::string& origin = "",
+                            std::optional<int> receive_buffer = std::nullopt) {
+    beast::error_code ec;
+    ws.next_layer().open(tcp::v4(), ec);
+    if (receive_buffer) ws.next_layer().set_option(net::socket_base::receive_buffer_size(*receive_buffer), ec);
+    ws.next_layer().connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port)), ec);
+    if (ec) return ec;
+    if (!origin.empty())
+      ws.set_option(websocket::stream_base::decorator(
+          [origin](websocket::request_type& req) { req.set(beast::http::field::origin, origin); }));
+    ws.handshake(std::string("127.0.0.1:").append(std::to_string(port)), path, ec);
+    return ec;
+  }
+  std::string read() {
+    beast::flat_buffer b;
+    beast::error_code ec;
+    ws.read(b, ec);
+    if (ec) return {};
+    return beast::buffers_to_string(b.data());
+  }
+  void write(const std::string& text) { ws.write(net::buffer(text)); }
+};
+
+TEST(WsMonitorE2E, JsonProtocolAndADropBall) {
+  RunningServer s(ws_config(20));
+  ASSERT_TRUE(s.start());
+  const int port = s.srv.ports().ws;
+  ASSERT_GT(port, 0);
+  WsClient c;
+  ASSERT_FALSE(c.connect(port, "/monitor", "http://allowed.example"));
+  c.write("(dispinit version -1)");
+  // server_param, player_param, the player types, then a show every step.
+  const json sp = json::parse(c.read());
+  ASSERT_TRUE(sp.contains("server_param")) << sp.dump().substr(0, 200);
+  EXPECT_EQ(sp["server_param"]["synch_mode"], true);
+  EXPECT_EQ(sp["server_param"]["half_time"], 20);
+  EXPECT_TRUE(json::parse(c.read()).contains("player_param"));
+  for (int i = 0; i < 18; ++i) {
+    const json t = json::parse(c.read());
+    ASSERT_TRUE(t.contains("player_type"));
+    EXPECT_EQ(t["player_type"]["id"], i);
+  }
+  bool dropped = false, ball_there = false;
+  int last_time = -1;
+  for (int n = 0; n < 2000 && !ball_there; ++n) {
+    const std::string text = c.read();
+    ASSERT_FALSE(text.empty()) << "connection lost";
+    const json m = json::parse(text);
+    if (!m.contains("show")) continue;
+    const json& show = m["show"];
+    ASSERT_EQ(show["players"].size(), 22u);
+    EXPECT_TRUE(show["team"]["l"]["name"].is_null());
+    const int time = show["time"];
+    EXPECT_GE(time, last_time);
+    last_time = time;
+    if (!dropped && time >= 5 && show["mode"] == "play_on") {
+      c.write("(dispfoul 160 -80 0)");  // drop ball at (10, -5): in play at once
+      dropped = true;
+    } else if (dropped && show["ball"]["x"] == 10 && show["ball"]["y"] == -5) {
+      ball_there = true;
+      EXPECT_EQ(show["mode"], "play_on");
+    }
+  }
+  EXPECT_TRUE(ball_there) << "the drop ball never showed";
+  // A command that is not one: the refusal is a JSON board message.
+  c.write("(dispfoo)");
+  bool refused = false;
+  for (int n = 0; n < 500 && !refused; ++n) {
+    const json m = json::parse(c.read());
+    refused = m.contains("msg") && m["msg"]["message"] == "(error illegal_command_form)";
+  }
+  EXPECT_TRUE(refused);
+}
+
+TEST(WsMonitorE2E, RefusesOtherPathsOriginsAndPlayers) {
+  RunningServer s(ws_config(20));
+  ASSERT_TRUE(s.start());
+  const int port = s.srv.ports().ws;
+  {
+    WsClient c;
+    EXPECT_TRUE(c.connect(port, "/player", "http://allowed.example")) << "only /monitor";
+  }
+  {
+    WsClient c;
+    EXPECT_TRUE(c.connect(port, "/monitor", "http://evil.example")) << "origin not in ws_allowed_origins";
+  }
+  WsClient c;
+  ASSERT_FALSE(c.connect(port, "/monitor")) << "no Origin header: not a browser, accepted";
+  c.write("(init Sneaky (version 19))");
+  EXPECT_EQ(c.read(), "(error unknown_command)");
+  c.write("(dispinit version 2)");
+  EXPECT_EQ(c.read(), "(error illegal_client_version)");
+  c.write("(dispinit version 5)");  // the text protocol works here too
+  EXPECT_TRUE(c.read().starts_with("(server_param "));
+}
+
+TEST(WsMonitorE2E, ASlowBrowserLosesFramesNotTheServer) {
+  RunningServer s(ws_config(15));  // 300 cycles in all
+  ASSERT_TRUE(s.start());
+  const int port = s.srv.ports().ws;
+  WsClient slow;
+  ASSERT_FALSE(slow.connect(port, "/monitor", "", 4096));
+  slow.write("(dispinit version -1)");
+  // It never reads again; the game must still reach its end.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!s.srv.stadium().finished() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_TRUE(s.srv.stadium().finished()) << "the server was held up by a monitor that does not read";
+  EXPECT_GT(s.srv.ws_dropped_shows(), 0u);
+}
+
+}  // namespace
+}  // namespace gliders::server

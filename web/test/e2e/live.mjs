@@ -1,0 +1,271 @@
+#!/usr/bin/env node
+// Browser test of the live mode. Two runs, each: a synch-mode server with two Gliders teams
+// (team/start.sh, built-in players over UDP), the player page in Debian's chromium (via
+// playwright-core) watching it live, and an independent UDP monitor here in node that sees
+// what the server does. Checked: the page's cycle advances; the drawn ball is where the
+// server's show of that cycle puts it; a drop ball sent from the page's referee panel makes
+// the server call drop_ball (its board message, server::send_comms) and put the ball there.
+//   1. `gliders server server::ws_port=W`, the page on ?live=127.0.0.1:W (WebSocket, JSON);
+//   2. the real rcssserver 19 (../shared/reference), `gliders view --live`, the page on ?live=
+//      (server-sent events); skipped, with a message, where ../shared/reference is absent.
+// Prints `N passed, M failed`; exits non-zero on a failure. Environment: GLIDERS_BIN,
+// GLIDERS_REFERENCE (default ../shared/reference).
+import { spawn } from 'node:child_process';
+import dgram from 'node:dgram';
+import { existsSync, mkdirSync, mkdtempSync, readdirSync, readFileSync, rmSync, statSync, symlinkSync } from 'node:fs';
+import net from 'node:net';
+import { tmpdir } from 'node:os';
+import { dirname, join, resolve } from 'node:path';
+import { fileURLToPath } from 'node:url';
+import { chromium } from 'playwright-core';
+
+const here = dirname(fileURLToPath(import.meta.url));
+const webDir = resolve(here, '..', '..');
+const repo = resolve(webDir, '..');
+const BIN = process.env.GLIDERS_BIN || join(repo, 'build', 'release', 'gliders');
+const REFERENCE = resolve(process.env.GLIDERS_REFERENCE || join(repo, '..', 'shared', 'reference'));
+const TOTAL_MS = 6 * 60 * 1000;
+
+let passed = 0;
+let failed = 0;
+const failures = [];
+function check(name, ok, detail = '') {
+  if (ok) { passed += 1; console.log(`  ok   ${name}`); } else {
+    failed += 1;
+    failures.push(`${name}${detail ? `: ${detail}` : ''}`);
+    console.log(`  FAIL ${name}${detail ? `: ${detail}` : ''}`);
+  }
+}
+
+const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
+const groups = []; // process groups to kill on every way out
+
+function freeTcpPort() {
+  return new Promise((res, rej) => {
+    const s = net.createServer();
+    s.once('error', rej);
+    s.listen(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => res(port)); });
+  });
+}
+function freeUdpPort() {
+  return new Promise((res, rej) => {
+    const s = dgram.createSocket('udp4');
+    s.once('error', rej);
+    s.bind(0, '127.0.0.1', () => { const { port } = s.address(); s.close(() => res(port)); });
+  });
+}
+
+/// Starts `cmd args` in its own process group; resolves once `ready` matches its output.
+function start(cmd, args, ready, { env = process.env } = {}) {
+  return new Promise((res, rej) => {
+    const proc = spawn(cmd, args, { stdio: ['ignore', 'pipe', 'pipe'], detached: true, env });
+    groups.push(proc.pid);
+    let out = '';
+    const timer = setTimeout(() => rej(new Error(`${cmd} did not get ready in 20 s: ${out.slice(-400)}`)), 20000);
+    const take = (d) => {
+      out += d;
+      const m = ready && out.match(ready);
+      if (m) { clearTimeout(timer); res({ proc, match: m, output: () => out }); }
+    };
+    proc.stdout.on('data', take);
+    proc.stderr.on('data', take);
+    proc.on('error', (e) => { clearTimeout(timer); rej(e); });
+    if (!ready) { clearTimeout(timer); res({ proc, match: null, output: () => out }); }
+  });
+}
+
+function killAll() {
+  for (const pgid of groups.splice(0)) {
+    try { process.kill(-pgid, 'SIGTERM'); } catch { /* gone */ }
+  }
+}
+
+/// An rcssserver monitor (protocol 5) over UDP: the shows' cycle, mode and ball, and the
+/// board messages, as the server sends them.
+function udpMonitor(port) {
+  const sock = dgram.createSocket('udp4');
+  const shows = new Map(); // cycle → { mode, ball }
+  const msgs = [];
+  let last = null;
+  sock.on('message', (buf) => {
+    const t = buf.toString('latin1').replace(/\0+$/, '');
+    const m = t.match(/^\(show (\d+) \(pm (\d+)\) \(tm [^)]*\) \(\(b\) (\S+) (\S+)/);
+    if (m) {
+      const s = { cycle: Number(m[1]), mode: Number(m[2]), ball: { x: Number(m[3]), y: Number(m[4]) } };
+      if (!shows.has(s.cycle)) shows.set(s.cycle, s); // the first show of a cycle (no stoppage)
+      last = s;
+      return;
+    }
+    const b = t.match(/^\(msg (\d+) \d+ "(.*)"\)$/s);
+    if (b) msgs.push({ cycle: Number(b[1]), text: b[2] });
+  });
+  sock.bind(0, '127.0.0.1', () => sock.send(Buffer.from('(dispinit version 5)\0'), port, '127.0.0.1'));
+  return { shows, msgs, last: () => last, close: () => sock.close() };
+}
+
+async function waitFor(what, fn, ms) {
+  const end = Date.now() + ms;
+  for (;;) {
+    const v = await fn();
+    if (v) return v;
+    if (Date.now() > end) throw new Error(`timed out waiting for ${what}`);
+    await sleep(100);
+  }
+}
+
+// The camera at zoom 1 (model.js): the outer field plus 1 m of air, centred, at the largest scale.
+function expectedScreen(ball, cssW, cssH) {
+  const s = Math.min(cssW / 117, cssH / 80);
+  return { x: cssW / 2 + ball.x * s, y: cssH / 2 + ball.y * s };
+}
+
+async function startTeams(port) {
+  for (const team of ['LiveL', 'LiveR']) {
+    // start.sh backgrounds 11 players and returns; they stay in its process group.
+    await start('/bin/sh', [join(repo, 'team', 'start.sh'), '-h', '127.0.0.1', '-p', String(port), '-t', team, '-C', '-b', BIN], null);
+    await sleep(300);
+  }
+}
+
+/// The checks on one live page against the UDP monitor's view of the same server.
+async function checkLivePage(page, url, mon, label) {
+  await page.goto(url);
+  await waitFor(`${label}: the page live`, () => page.evaluate(() => document.body.dataset.live === 'open'), 20000);
+  await waitFor(`${label}: the kick-off`, () => page.evaluate(() => Number(document.getElementById('field').dataset.cycle) > 5), 60000);
+  const c1 = await page.evaluate(() => Number(document.getElementById('field').dataset.cycle));
+  await sleep(1500);
+  const c2 = await page.evaluate(() => Number(document.getElementById('field').dataset.cycle));
+  check(`${label}: the cycle advances`, c2 > c1, `${c1} then ${c2}`);
+  // The drawn ball against the server's show of the cycle drawn (several samples).
+  let good = 0;
+  let compared = 0;
+  let worst = '';
+  for (let k = 0; k < 12 && compared < 5; ++k) {
+    const s = await page.evaluate(() => {
+      const c = document.getElementById('field');
+      const r = c.getBoundingClientRect();
+      return { cycle: Number(c.dataset.cycle), x: Number(c.dataset.ballX), y: Number(c.dataset.ballY), w: r.width, h: r.height, stoppage: document.getElementById('cycle').textContent.includes('+') };
+    });
+    const srv = mon.shows.get(s.cycle);
+    if (srv && !s.stoppage) {
+      compared += 1;
+      const want = expectedScreen(srv.ball, s.w, s.h);
+      const d = Math.hypot(want.x - s.x, want.y - s.y);
+      if (d < 2) good += 1; else worst = `cycle ${s.cycle}: drawn (${s.x}, ${s.y}), server (${want.x.toFixed(2)}, ${want.y.toFixed(2)})`;
+    }
+    await sleep(300);
+  }
+  check(`${label}: the drawn ball is where the server put it`, compared >= 3 && good === compared, `${good}/${compared} samples; ${worst}`);
+  // Drop ball at (10, -5) from the referee panel: button, then a click on the field there.
+  try {
+    await waitFor(`${label}: play_on`, async () => (mon.last() && mon.last().mode === 3), 30000);
+  } catch (e) {
+    throw new Error(`${e.message}; the server's last show: ${JSON.stringify(mon.last())}`);
+  }
+  const before = mon.msgs.length;
+  // DOM clicks (as a user's would reach the handlers): playwright's input clicks wait for the
+  // compositor, which a loaded 2-core machine can hold up past any time-out.
+  await page.evaluate(() => {
+    document.getElementById('ref-drop').click();
+    const c = document.getElementById('field');
+    const r = c.getBoundingClientRect();
+    const s = Math.min(r.width / 117, r.height / 80);
+    c.dispatchEvent(new MouseEvent('click', { bubbles: true, clientX: r.left + r.width / 2 + 10 * s, clientY: r.top + r.height / 2 - 5 * s }));
+  });
+  const sent = await page.evaluate(() => document.getElementById('referee-result').textContent);
+  const foul = /dispfoul (-?\d+) (-?\d+) 0\)/.exec(sent); // 1/16 m, as near (10, -5) as the pixel grid allows
+  check(`${label}: the page sent a drop ball`, !!foul && Math.abs(foul[1] / 16 - 10) < 0.5 && Math.abs(foul[2] / 16 + 5) < 0.5, sent);
+  let called = null;
+  try {
+    called = await waitFor(`${label}: drop_ball`, () => mon.msgs.slice(before).find((m) => m.text === '(referee drop_ball)'), 10000);
+  } catch { /* reported below */ }
+  check(`${label}: the server called drop_ball`, !!called, mon.msgs.slice(before).map((m) => m.text).join(' | ').slice(0, 300));
+  const placed = called && [...mon.shows.values()].some((s) => s.cycle >= called.cycle && Math.abs(s.ball.x - 10) < 0.5 && Math.abs(s.ball.y + 5) < 0.5);
+  check(`${label}: the ball was dropped at (10, -5)`, !!placed);
+}
+
+/// The reference's shared-library links may have been copied as small text files naming their
+/// target (the folder is read-only): rebuild the links in `dir` and return the library path.
+function referenceLibraryPath(dir) {
+  const lib = join(REFERENCE, 'lib');
+  mkdirSync(dir, { recursive: true });
+  let fixed = 0;
+  for (const f of readdirSync(lib)) {
+    const p = join(lib, f);
+    const st = statSync(p);
+    if (st.size < 200 && !(st.mode & 0o111)) {
+      const target = readFileSync(p, 'utf8').trim();
+      if (/^[\w.+-]+$/.test(target) && existsSync(join(lib, target))) { symlinkSync(join(lib, target), join(dir, f)); fixed += 1; }
+    }
+  }
+  return fixed ? `${dir}:${lib}` : lib;
+}
+
+async function main() {
+  if (!existsSync(BIN)) throw new Error(`GLIDERS_BIN ${BIN} does not exist`);
+  const work = mkdtempSync(join(tmpdir(), 'gliders-live-e2e-'));
+  let context = null;
+  try {
+    context = await chromium.launchPersistentContext(join(work, 'profile'), {
+      executablePath: '/usr/bin/chromium', headless: true, viewport: { width: 1280, height: 860 },
+      args: ['--no-sandbox', '--disable-gpu', '--disable-quic', '--no-first-run', '--disable-background-networking',
+        '--disable-component-update', '--disable-sync'],
+    });
+    const page = context.pages()[0] || (await context.newPage());
+    const errors = [];
+    page.on('pageerror', (e) => errors.push(e.message));
+    // 1. Our server, WebSocket; the page from a plain `gliders view`.
+    {
+      const view = await start(BIN, ['view', work, '--host', '127.0.0.1', '--port', '0', '--cache', join(work, 'cache')], /http:\/\/127\.0\.0\.1:(\d+)\//);
+      const viewBase = `http://127.0.0.1:${view.match[1]}/`;
+      const [port, coach, olcoach, ws] = [await freeUdpPort(), await freeUdpPort(), await freeUdpPort(), await freeTcpPort()];
+      await start(BIN, ['server', '--seed', '3', 'server::synch_mode=true', 'server::auto_mode=true', 'server::half_time=300',
+        'server::send_comms=true', 'server::nr_extra_halfs=0', 'server::penalty_shoot_outs=false', `server::port=${port}`,
+        `server::coach_port=${coach}`, `server::olcoach_port=${olcoach}`, `server::ws_port=${ws}`,
+        `server::game_log_dir=${work}`, `server::text_log_dir=${work}`], /WebSocket monitors at ws:\/\//);
+      const mon = udpMonitor(port);
+      await startTeams(port);
+      await checkLivePage(page, `${viewBase}?live=127.0.0.1:${ws}`, mon, 'gliders server (WebSocket)');
+      mon.close();
+      killAll();
+      await sleep(500);
+    }
+
+    // 2. The real rcssserver through gliders view --live.
+    const real = join(REFERENCE, 'rcssserver');
+    if (!existsSync(real)) {
+      console.log(`  SKIP the real rcssserver through gliders view --live: ${real} not found (../shared/reference is absent)`);
+    } else {
+      const [port, coach, olcoach] = [await freeUdpPort(), await freeUdpPort(), await freeUdpPort()];
+      // bin/rcssserver.bin as the wrapper script starts it, with the library links repaired.
+      const env = { ...process.env, RCSS_CONF_DIR: join(work, 'rcss-conf'), LD_LIBRARY_PATH: referenceLibraryPath(join(work, 'rcss-lib')) };
+      mkdirSync(env.RCSS_CONF_DIR, { recursive: true });
+      await start(join(REFERENCE, 'bin', 'rcssserver.bin'), ['server::synch_mode=true', 'server::auto_mode=true', 'server::half_time=300', 'server::send_comms=true',
+        'server::nr_extra_halfs=0', 'server::penalty_shoot_outs=false', `server::port=${port}`, `server::coach_port=${coach}`,
+        `server::olcoach_port=${olcoach}`, `server::game_log_dir=${work}`, `server::text_log_dir=${work}`], null, { env });
+      await sleep(1000);
+      const relay = await start(BIN, ['view', work, '--host', '127.0.0.1', '--port', '0', '--cache', join(work, 'cache2'),
+        '--live', `127.0.0.1:${port}`], /live from .* at http:\/\/127\.0\.0\.1:(\d+)\//);
+      const mon = udpMonitor(port);
+      await startTeams(port);
+      await checkLivePage(page, `http://127.0.0.1:${relay.match[1]}/?live=`, mon, 'rcssserver 19 (gliders view --live)');
+      mon.close();
+    }
+    check('no page errors', errors.length === 0, errors.join(' | '));
+  } finally {
+    if (context) await context.close().catch(() => {});
+    killAll();
+    rmSync(work, { recursive: true, force: true });
+  }
+}
+
+const timer = setTimeout(() => { console.log('FAIL the live test took over 6 minutes'); killAll(); process.exit(1); }, TOTAL_MS);
+main()
+  .catch((e) => { failed += 1; failures.push(e.message); console.log(`  FAIL ${e.message}`); })
+  .finally(() => {
+    clearTimeout(timer);
+    killAll();
+    console.log(`${passed} passed, ${failed} failed`);
+    for (const f of failures) console.log(`  - ${f}`);
+    process.exit(failed ? 1 : 0);
+  });
