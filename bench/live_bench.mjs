@@ -7,6 +7,7 @@
 //     with `--ws-stamp` (every show carries the server's send time); the page records when it
 //     first draws each stamped frame (live_ui.js): median and 90th percentile.
 // Usage: node --experimental-websocket bench/live_bench.mjs [--watchers 20] [--half-time 30] [--repeats 2]
+//        [--no-parse] [--no-latency]
 // Environment: GLIDERS_BIN (default build/release/gliders).
 import { spawn } from 'node:child_process';
 import dgram from 'node:dgram';
@@ -22,6 +23,10 @@ const arg = (name, def) => { const i = process.argv.indexOf(`--${name}`); return
 const WATCHERS = arg('watchers', 20);
 const HALF = arg('half-time', 30);
 const REPEATS = arg('repeats', 2);
+// --no-parse: watchers count messages without parsing them (the server's share of the cost
+// apart from the watchers' own CPU on the same machine); --no-latency: skip run 2.
+const PARSE = !process.argv.includes('--no-parse');
+const LATENCY = !process.argv.includes('--no-latency');
 const sleep = (ms) => new Promise((r) => setTimeout(r, ms));
 const groups = [];
 const killAll = () => { for (const g of groups.splice(0)) { try { process.kill(-g, 'SIGTERM'); } catch { /* gone */ } } };
@@ -76,7 +81,7 @@ function watchers(ws, n) {
     const w = new WebSocket(`ws://127.0.0.1:${ws}/monitor`);
     w.count = 0;
     w.onopen = () => w.send('(dispinit version -1)');
-    w.onmessage = (ev) => { JSON.parse(ev.data); w.count += 1; };
+    w.onmessage = (ev) => { if (PARSE) JSON.parse(ev.data); w.count += 1; };
     list.push(w);
   }
   return list;
@@ -143,6 +148,7 @@ async function main() {
     }
     const med = (n) => { const v = rows.filter((x) => x.n === n).map((x) => x.cps).sort((a, b) => a - b); return v[Math.floor(v.length / 2)]; };
     console.log(`median: 0 watchers ${med(0).toFixed(1)} cycles/s, ${WATCHERS} watchers ${med(WATCHERS).toFixed(1)} cycles/s (${(100 * (med(WATCHERS) / med(0) - 1)).toFixed(1)}%)`);
+    if (!LATENCY) return;
     const l = await latencyRun(work);
     console.log(`show-to-screen latency over ${l.frames} frames: median ${l.median.toFixed(2)} ms, p90 ${l.p90.toFixed(2)} ms`);
   } finally {

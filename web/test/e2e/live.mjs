@@ -84,7 +84,8 @@ function killAll() {
 /// board messages, as the server sends them.
 function udpMonitor(port) {
   const sock = dgram.createSocket('udp4');
-  const shows = new Map(); // cycle → { mode, ball }
+  const shows = new Map(); // cycle → { mode, ball } of its first show
+  const balls = new Map(); // cycle → the ball of every show of that cycle (a stoppage repeats it)
   const msgs = [];
   let last = null;
   sock.on('message', (buf) => {
@@ -92,7 +93,9 @@ function udpMonitor(port) {
     const m = t.match(/^\(show (\d+) \(pm (\d+)\) \(tm [^)]*\) \(\(b\) (\S+) (\S+)/);
     if (m) {
       const s = { cycle: Number(m[1]), mode: Number(m[2]), ball: { x: Number(m[3]), y: Number(m[4]) } };
-      if (!shows.has(s.cycle)) shows.set(s.cycle, s); // the first show of a cycle (no stoppage)
+      if (!shows.has(s.cycle)) shows.set(s.cycle, s);
+      if (!balls.has(s.cycle)) balls.set(s.cycle, []);
+      balls.get(s.cycle).push(s.ball);
       last = s;
       return;
     }
@@ -100,7 +103,7 @@ function udpMonitor(port) {
     if (b) msgs.push({ cycle: Number(b[1]), text: b[2] });
   });
   sock.bind(0, '127.0.0.1', () => sock.send(Buffer.from('(dispinit version 5)\0'), port, '127.0.0.1'));
-  return { shows, msgs, last: () => last, close: () => sock.close() };
+  return { shows, balls, msgs, last: () => last, close: () => sock.close() };
 }
 
 async function waitFor(what, fn, ms) {
@@ -146,12 +149,15 @@ async function checkLivePage(page, url, mon, label) {
       const r = c.getBoundingClientRect();
       return { cycle: Number(c.dataset.cycle), x: Number(c.dataset.ballX), y: Number(c.dataset.ballY), w: r.width, h: r.height, stoppage: document.getElementById('cycle').textContent.includes('+') };
     });
-    const srv = mon.shows.get(s.cycle);
+    // The text protocol has no stoppage counter: the page keeps the last show of a cycle, so
+    // the drawn ball is one of the server's shows of that cycle.
+    const srv = mon.balls.get(s.cycle);
     if (srv && !s.stoppage) {
       compared += 1;
-      const want = expectedScreen(srv.ball, s.w, s.h);
-      const d = Math.hypot(want.x - s.x, want.y - s.y);
-      if (d < 2) good += 1; else worst = `cycle ${s.cycle}: drawn (${s.x}, ${s.y}), server (${want.x.toFixed(2)}, ${want.y.toFixed(2)})`;
+      const wants = srv.map((b) => expectedScreen(b, s.w, s.h));
+      const d = Math.min(...wants.map((w) => Math.hypot(w.x - s.x, w.y - s.y)));
+      if (d < 2) good += 1;
+      else worst = `cycle ${s.cycle}: drawn (${s.x}, ${s.y}), server ${wants.map((w) => `(${w.x.toFixed(2)}, ${w.y.toFixed(2)})`).join(' ')}`;
     }
     await sleep(300);
   }
@@ -180,7 +186,8 @@ async function checkLivePage(page, url, mon, label) {
     called = await waitFor(`${label}: drop_ball`, () => mon.msgs.slice(before).find((m) => m.text === '(referee drop_ball)'), 10000);
   } catch { /* reported below */ }
   check(`${label}: the server called drop_ball`, !!called, mon.msgs.slice(before).map((m) => m.text).join(' | ').slice(0, 300));
-  const placed = called && [...mon.shows.values()].some((s) => s.cycle >= called.cycle && Math.abs(s.ball.x - 10) < 0.5 && Math.abs(s.ball.y + 5) < 0.5);
+  // Every show from the call on (the ball may be dropped and kicked within one cycle's shows).
+  const placed = called && [...mon.balls.entries()].some(([cycle, list]) => cycle >= called.cycle - 1 && list.some((b) => Math.abs(b.x - 10) < 0.5 && Math.abs(b.y + 5) < 0.5));
   check(`${label}: the ball was dropped at (10, -5)`, !!placed);
 }
 
