@@ -60,11 +60,16 @@ bool is_show(const std::string& m) { return m.starts_with("{\"show\""); }
 
 }  // namespace
 
-std::string monitor_text_to_json(std::string_view text) {
+std::string monitor_text_to_json(std::string_view text, ShowCounter* counter) {
   while (!text.empty() && (text.back() == '\0' || text.back() == '\n')) text.remove_suffix(1);
   if (text.starts_with("(show ")) {
     auto s = log::parse_monitor_show(text);
     if (!s) return {};
+    if (counter) {
+      counter->repeats = s->frame.cycle == counter->last_cycle ? counter->repeats + 1 : 0;
+      counter->last_cycle = s->frame.cycle;
+      s->frame.stoppage = counter->repeats;
+    }
     return log::monitor_show_json(s->frame, log::playmode_name(s->mode), s->teams);
   }
   if (text.starts_with("(server_param ")) {
@@ -107,6 +112,7 @@ struct LiveRelay::Impl {
   std::vector<std::weak_ptr<Subscriber>> subscribers;
   std::vector<std::string> init;  // server_param, player_param, player_types of this connection
   std::deque<std::string> commands;
+  ShowCounter shows;  // monitor thread only
 
   explicit Impl(LiveRelayOptions o) : opt(std::move(o)) {}
 
@@ -165,7 +171,7 @@ struct LiveRelay::Impl {
         received.fetch_add(1);
         last_heard = Clock::now();
         if (!connected.exchange(true)) server_reply = from;
-        std::string msg = monitor_text_to_json(std::string_view(buf.data(), n));
+        std::string msg = monitor_text_to_json(std::string_view(buf.data(), n), &shows);
         if (!msg.empty()) publish(std::move(msg));
       }
     }

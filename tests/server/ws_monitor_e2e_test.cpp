@@ -25,10 +25,12 @@ namespace net = boost::asio;
 using tcp = net::ip::tcp;
 using nlohmann::json;
 
-// A synch-mode server without players: auto mode kicks off after connect_wait, the game runs
-// as fast as the loop turns, time_over after two short halves.
-UdpServerConfig ws_config(int half_time) {
+// A server without players: auto mode kicks off after connect_wait; in synch mode the game runs
+// as fast as the loop turns (time_over after two short halves), in real time at 10 cycles/s
+// (so that a command reaches it before the game is over).
+UdpServerConfig ws_config(int half_time, bool synch) {
   UdpServerConfig cfg = testing::loopback_server_config(true, 5);
+  cfg.stadium.sp.synch_mode = synch;
   ServerParams& sp = cfg.stadium.sp;
   sp.half_time = half_time;
   sp.nr_extra_halfs = 0;
@@ -86,7 +88,7 @@ struct WsClient {
 };
 
 TEST(WsMonitorE2E, JsonProtocolAndADropBall) {
-  RunningServer s(ws_config(20));
+  RunningServer s(ws_config(20, false));
   ASSERT_TRUE(s.start());
   const int port = s.srv.ports().ws;
   ASSERT_GT(port, 0);
@@ -96,7 +98,7 @@ TEST(WsMonitorE2E, JsonProtocolAndADropBall) {
   // server_param, player_param, the player types, then a show every step.
   const json sp = json::parse(c.read());
   ASSERT_TRUE(sp.contains("server_param")) << sp.dump().substr(0, 200);
-  EXPECT_EQ(sp["server_param"]["synch_mode"], true);
+  EXPECT_EQ(sp["server_param"]["synch_mode"], false);  // a JSON boolean, not 0/1
   EXPECT_EQ(sp["server_param"]["half_time"], 20);
   EXPECT_TRUE(json::parse(c.read()).contains("player_param"));
   for (int i = 0; i < 18; ++i) {
@@ -137,7 +139,7 @@ TEST(WsMonitorE2E, JsonProtocolAndADropBall) {
 }
 
 TEST(WsMonitorE2E, RefusesOtherPathsOriginsAndPlayers) {
-  RunningServer s(ws_config(20));
+  RunningServer s(ws_config(20, false));
   ASSERT_TRUE(s.start());
   const int port = s.srv.ports().ws;
   {
@@ -159,7 +161,7 @@ TEST(WsMonitorE2E, RefusesOtherPathsOriginsAndPlayers) {
 }
 
 TEST(WsMonitorE2E, ASlowBrowserLosesFramesNotTheServer) {
-  RunningServer s(ws_config(15));  // 300 cycles in all
+  RunningServer s(ws_config(15, true));  // 300 cycles in all, as fast as it goes
   ASSERT_TRUE(s.start());
   const int port = s.srv.ports().ws;
   WsClient slow;

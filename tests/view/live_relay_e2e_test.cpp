@@ -34,6 +34,21 @@ TEST(MonitorTextToJson, EveryKind) {
   EXPECT_EQ(g["team_graphic"]["xpm"].size(), 3u);
   EXPECT_EQ(g["team_graphic"]["xpm"][0], "8 8 1 1");
   EXPECT_EQ(monitor_text_to_json("(error no_more_monitor)"), "(error no_more_monitor)");
+  // Repeated shows of one cycle (a stoppage) are numbered as "stime".
+  std::string show = "(show 7 (pm 3) (tm A B 0 0) ((b) 1 2 0 0)";
+  for (int i = 0; i < 22; ++i) {
+    show += i < 11 ? " ((l " : " ((r ";
+    show += std::to_string(i % 11 + 1);
+    show += ") 0 0x1 -10 0 0 0 0 0 (v h 90) (s 8000 1 1 130600) (c 0 0 0 0 0 0 0 0 0 0 0))";
+  }
+  show += ")";
+  ShowCounter counter;
+  const json first = json::parse(monitor_text_to_json(show, &counter));
+  const json again = json::parse(monitor_text_to_json(show, &counter));
+  EXPECT_EQ(first["show"]["time"], 7);
+  EXPECT_FALSE(first["show"].contains("stime"));
+  EXPECT_EQ(again["show"]["stime"], 1);
+  EXPECT_EQ(again["show"]["ball"]["y"], 2);
   EXPECT_EQ(monitor_text_to_json("(show 1 (pm 3) ((b) 0"), "");
 }
 
@@ -42,7 +57,9 @@ server::UdpServerConfig game(int half_time) {
   cfg.address = "127.0.0.1";
   ServerParams& sp = cfg.stadium.sp;
   sp.port = sp.coach_port = sp.olcoach_port = 0;
-  sp.synch_mode = sp.auto_mode = true;
+  // Real time: a game without players in synch mode could end before a command gets there.
+  sp.synch_mode = false;
+  sp.auto_mode = true;
   sp.half_time = half_time;
   sp.nr_extra_halfs = 0;
   sp.penalty_shoot_outs = false;

@@ -25,11 +25,18 @@ struct LiveRelayOptions {
   std::size_t max_queued = 256;    ///< messages waiting per browser before shows are dropped
 };
 
+/// The text protocol has no stoppage counter: repeated shows of one cycle are counted here and
+/// given as the JSON show's "stime" (what rcssserver 20 sends), so that none is merged away.
+struct ShowCounter {
+  int last_cycle = -1;
+  int repeats = 0;
+};
+
 /// The text monitor protocol → JSON monitor messages (empty when the text is not relayed).
 /// Parameters become {"server_param":...}; a show {"show":...}; (msg T B "(team_graphic_l (X Y
 /// "xpm"...))") {"team_graphic":{"side","x","y","xpm":[...]}}; other board messages {"msg":...};
-/// anything else (errors) stays as it is.
-std::string monitor_text_to_json(std::string_view text);
+/// anything else (errors) stays as it is. `counter` (may be null) numbers repeated shows.
+std::string monitor_text_to_json(std::string_view text, ShowCounter* counter = nullptr);
 
 class LiveRelay {
  public:
