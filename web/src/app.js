@@ -38,6 +38,7 @@ export class App {
     this.firstFrameMs = null;
     // The statistics panel (stats.js), when the page has its element.
     this.statsPanel = new StatsPanel(doc, $('stats-panel'));
+    this.showListeners = new Set(); // called with the new model after show() (live_ui.js)
     this.buildHelp();
     this.bind();
   }
@@ -216,9 +217,10 @@ export class App {
     }
   }
 
-  show(replay, path = '') {
+  /// `model`: a ready model of `replay` (live.js's LiveModel); by default a ReplayModel.
+  show(replay, path = '', model = null) {
     if (this.model) this.model.pause();
-    this.model = new ReplayModel(replay);
+    this.model = model || new ReplayModel(replay);
     this.model.onChange(() => { this.dirty = true; });
     this.el.select.value = path;
     this.el.seek.max = String(this.model.last);
@@ -230,6 +232,7 @@ export class App {
     this.buildMarks();
     this.dirty = true;
     this.syncControls();
+    for (const fn of this.showListeners) fn(this.model);
   }
 
   buildMarks() {
@@ -276,7 +279,15 @@ export class App {
   frame(ts) {
     if (this.lastTs !== null && this.model) this.model.tick(Math.min(250, ts - this.lastTs));
     this.lastTs = ts;
-    if (!this.model) return;
+    if (!this.model) {
+      if (!this.dirty) return;
+      this.dirty = false;
+      this.resize();
+      this.renderer.drawEmpty(); // the pitch, until a log is chosen
+      this.el.canvas.dataset.empty = '1';
+      return;
+    }
+    delete this.el.canvas.dataset.empty;
     const playing = this.model.playing;
     if (!this.dirty && !playing) return;
     this.dirty = false;

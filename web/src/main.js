@@ -2,6 +2,7 @@
 // URL, opens that log at once.
 import { App } from './app.js';
 import { installFormationLink } from './formation/link.js';
+import { mountLive } from './live_ui.js';
 
 const app = new App({
   document,
@@ -19,3 +20,10 @@ const wanted = new URLSearchParams(location.search).get('replay');
 // Both requests at once: the replay does not wait for the list.
 if (wanted) app.load(wanted);
 app.loadList();
+
+// Live mode (live_ui.js): the connect box, ?live=HOST:PORT (or ?live= for gliders view --live).
+window.glidersLive = mountLive(app, {
+  WebSocket: window.WebSocket, EventSource: window.EventSource, fetch: (url, init) => fetch(url, init),
+  setTimeout: (fn, ms) => setTimeout(fn, ms), clearTimeout: (id) => clearTimeout(id), location,
+  wallNow: () => performance.timeOrigin + performance.now(),
+});

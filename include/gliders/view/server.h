@@ -16,6 +16,8 @@ namespace gliders::view {
 
 namespace fs = std::filesystem;
 
+class LiveRelay;  // live.h
+
 /// What a file under the served directory is, judged by its name.
 enum class FileKind { Other, Replay, Rcg };
 
@@ -68,10 +70,16 @@ struct ServerOptions {
   /// computed once per log version and kept in memory. Unset: /api/stats answers 404.
   std::function<Result<std::string>(const fs::path& rcg)> stats;
   fs::path formations_dir;  ///< the team's formation files (root "team" of the editor; none when empty)
+  /// When set (a path below root), GET / without a query redirects to the player on it
+  /// (/?replay=REL): scripts/main opens the page on the match it has just played.
+  std::string open_replay;
+  /// `gliders view --live`: the relay behind /api/live/events (server-sent events, one JSON
+  /// monitor message each) and POST /api/live/command (a monitor command); null = no live routes.
+  LiveRelay* live = nullptr;
 };
 
 /// The HTTP server. Routes:
-///   GET /                    → web_dir/index.html
+///   GET /                    → web_dir/index.html (or a redirect to /?replay=open_replay)
 ///   GET /src/*, /css/*       → the player's modules and style sheets
 ///   GET /api/list            → {"root": name, "logs": [{"path","kind":"replay"|"rcg","bytes"}]}
 ///   GET /api/replay?path=REL → the replay bytes (rcg converted and cached first)
@@ -80,6 +88,7 @@ struct ServerOptions {
 ///   GET /formation           → web_dir/formation.html, the formation editor
 ///   GET /api/formations, GET|PUT /api/formation?root=served|team&path=REL,
 ///   GET /api/formation/positions → the editor's files, documents and saves (formations.h)
+///   GET /api/live/events, POST /api/live/command → the live relay (live.h), when set
 /// Bad paths get 403, missing files 404, failed conversions 500 with a text body.
 class Server {
  public:
