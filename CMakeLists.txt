@@ -57,6 +57,8 @@ foreach(module core sim log sim/conformance view server agent tournament app)
     add_subdirectory(src/${module})
   endif()
 endforeach()
+# The fault-injecting UDP proxy (gliders netem); the app links it by name.
+add_subdirectory(src/net)
 
 if(GLIDERS_TESTS)
   foreach(module core sim log view server agent tournament app e2e)
@@ -64,6 +66,7 @@ if(GLIDERS_TESTS)
       add_subdirectory(tests/${module})
     endif()
   endforeach()
+  add_subdirectory(tests/net)
 endif()
 
 if(GLIDERS_BENCH AND EXISTS "${CMAKE_SOURCE_DIR}/bench/CMakeLists.txt")

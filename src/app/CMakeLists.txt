@@ -12,3 +12,4 @@ endforeach()
 set_target_properties(gliders PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 # Default inputs of `gliders bench` (the recorded full match).
 target_compile_definitions(gliders PRIVATE GLIDERS_FIXTURES_DIR="${GLIDERS_FIXTURES}")
+target_link_libraries(gliders PRIVATE gliders_net)  # gliders netem

@@ -22,5 +22,6 @@ Run add_player(CLI::App& app);  // cmd_player.cpp
 Run add_coach(CLI::App& app);  // cmd_coach.cpp
 Run add_tournament(CLI::App& app);  // cmd_tournament.cpp
 Run add_report(CLI::App& app);  // cmd_report.cpp
+Run add_netem(CLI::App& app);  // cmd_netem.cpp
 
 }  // namespace gliders::app

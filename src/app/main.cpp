@@ -28,6 +28,7 @@ int main(int argc, char** argv) {
       gliders::app::add_coach,
       gliders::app::add_tournament,
       gliders::app::add_report,
+      gliders::app::add_netem,
   };
   std::vector<std::pair<CLI::App*, gliders::app::Run>> runs;
   for (Adder add : adders) {

@@ -1,0 +1,97 @@
+#pragma once
+// A fault-injecting UDP proxy for the rcssserver protocol (`gliders netem`, tests): it listens
+// on one or more ports of 127.0.0.1 and forwards each datagram to the server with, per
+// direction, a loss probability, a delay with uniform jitter (delay +- jitter, so datagrams may
+// be reordered) and a duplication probability. Every random draw comes from seeded streams.
+//
+// Each client (source address on a listen port) gets its own upstream socket, so the server
+// sees one address per client. The server answers from a per-client port of its own
+// (rcssserver opens a socket per client): the proxy follows it, sending the client's later
+// datagrams to the address the last reply came from. Replies reach the client from the listen
+// port the client wrote to.
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "gliders/core/error.h"
+
+namespace gliders::net {
+
+/// The faults of one direction.
+struct Faults {
+  double loss = 0.0;       ///< probability that a datagram is dropped
+  double duplicate = 0.0;  ///< probability that a forwarded datagram is sent twice
+  int delay_ms = 0;        ///< mean one-way delay
+  int jitter_ms = 0;       ///< the delay is uniform in [delay - jitter, delay + jitter], >= 0
+};
+
+struct PortMap {
+  int listen = 0;    ///< 0 = an ephemeral port (see Netem::listen_ports)
+  int upstream = 0;  ///< the server's port
+};
+
+struct NetemConfig {
+  std::string listen_address = "127.0.0.1";
+  std::string upstream_host = "127.0.0.1";
+  std::vector<PortMap> ports;
+  Faults up;    ///< client -> server
+  Faults down;  ///< server -> client
+  std::uint64_t seed = 1;
+  /// The first `spare_first` datagrams of each client in each direction are never dropped
+  /// (they are delayed as the others): a reliable handshake (init and its reply) before a
+  /// lossy game.
+  int spare_first = 0;
+  /// Optional event log: one line per datagram, "T_MS DIR CLIENT ACTION DELAY_MS BYTES TEXT"
+  /// (DIR up/down, ACTION pass/drop/dup, TEXT the first 40 characters).
+  std::string log_path;
+};
+
+struct DirectionStats {
+  std::int64_t received = 0;    ///< datagrams that reached the proxy
+  std::int64_t dropped = 0;
+  std::int64_t duplicated = 0;  ///< extra copies sent
+  std::int64_t delivered = 0;   ///< copies sent on (received - dropped + duplicated, once due)
+};
+
+struct NetemStats {
+  DirectionStats up, down;
+  int clients = 0;
+  std::int64_t followed = 0;  ///< times a client's upstream address moved to a reply's source
+};
+
+/// The delay drawn for one datagram under `f` (>= 0), from `uniform01` in [0, 1).
+int draw_delay_ms(const Faults& f, double uniform01);
+
+class Netem {
+ public:
+  explicit Netem(NetemConfig config);
+  ~Netem();
+  Netem(const Netem&) = delete;
+  Netem& operator=(const Netem&) = delete;
+
+  /// Binds the listen sockets and opens the log. Errors: bad address, port in use, log file.
+  Result<void> bind();
+  /// The listen ports actually bound (after bind()), in the order of config.ports.
+  std::vector<int> listen_ports() const;
+  /// Forwards until stop() or until `limit` has passed; datagrams still in flight then are
+  /// discarded. Call once.
+  void run(std::chrono::milliseconds limit);
+  /// Thread-safe; run() returns soon after.
+  void stop() { stop_.store(true); }
+  /// Thread-safe snapshot.
+  NetemStats stats() const;
+
+  struct Impl;
+
+ private:
+  std::unique_ptr<Impl> impl_;
+  std::atomic<bool> stop_{false};
+};
+
+/// The stats as one JSON object (for `gliders netem --stats` and the tests' reports).
+std::string stats_json(const NetemStats& s);
+
+}  // namespace gliders::net
