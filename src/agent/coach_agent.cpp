@@ -2,6 +2,7 @@
 #include "gliders/agent/coach_agent.h"
 
 #include <algorithm>
+#include <cstdio>
 
 #include <fmt/format.h>
 
@@ -80,8 +81,35 @@ std::string CoachAgent::init_message() {
   return fmt::format("(init {} (version {}))", cfg_.team, format_number(cfg_.version));
 }
 
+// The server confirms each change to the coach and announces it to the team; a change that
+// is still unconfirmed after a while was lost (or refused): send it again, a few times.
+void CoachAgent::confirm_types(std::vector<std::string>& out) {
+  if (!assigned_ || resend_rounds_ >= 3 || play_mode_ != "before_kick_off" || see_.time > 0) return;
+  if (++see_since_assign_ < cfg_.confirm_wait_cycles) return;
+  see_since_assign_ = 0;
+  bool any = false;
+  for (int u = 1; u <= 11; ++u)
+    if (chosen_[static_cast<std::size_t>(u)] != current_types_[static_cast<std::size_t>(u)]) {
+      out.push_back(fmt::format("(change_player_type {} {})", u, chosen_[static_cast<std::size_t>(u)]));
+      ++resent_;
+      any = true;
+    }
+  if (any) ++resend_rounds_;
+}
+
+void CoachAgent::on_tick(std::int64_t now_ms, std::vector<std::string>& out) {
+  now_ms_ = now_ms;
+  if (finished_ || !connected_ || last_rx_ms_ < 0 || sp_.synch_mode) return;
+  if (see_.time >= sp_.half_time_cycles() * sp_.nr_normal_halfs && now_ms - last_rx_ms_ >= cfg_.end_silence_ms) {
+    ended_silently_ = true;
+    finished_ = true;
+    out.emplace_back("(bye)");
+  }
+}
+
 void CoachAgent::on_datagram(std::string_view text, std::vector<std::string>& out) {
   if (finished_) return;
+  last_rx_ms_ = now_ms_;
   auto p = parse_percept(text, sp_);
   if (!p) return;
   switch (p->kind) {
@@ -100,7 +128,9 @@ void CoachAgent::on_datagram(std::string_view text, std::vector<std::string>& ou
       return;
     }
     case PerceptKind::SeeGlobal: {
+      if (see_.time > 0 && p->global.time > see_.time + 1) missed_see_ += p->global.time - see_.time - 1;
       see_ = std::move(p->global);
+      confirm_types(out);
       for (const auto& pl : see_.players)
         if (!pl.team.empty() && pl.team != cfg_.team) opponent_estimator_.observe(see_.time, pl.unum, pl.pos, pl.vel);
       tell_opponent_types(out);
@@ -110,10 +140,10 @@ void CoachAgent::on_datagram(std::string_view text, std::vector<std::string>& ou
         for (const auto& pl : see_.players)
           if (pl.team == cfg_.team) ++ours;
         if (ours >= 11) {
-          const auto chosen = choose_player_types(types_, sp_, pp_);
+          chosen_ = choose_player_types(types_, sp_, pp_);
           for (int u = 1; u <= 11; ++u)
-            if (chosen[static_cast<std::size_t>(u)] != current_types_[static_cast<std::size_t>(u)])
-              out.push_back(fmt::format("(change_player_type {} {})", u, chosen[static_cast<std::size_t>(u)]));
+            if (chosen_[static_cast<std::size_t>(u)] != current_types_[static_cast<std::size_t>(u)])
+              out.push_back(fmt::format("(change_player_type {} {})", u, chosen_[static_cast<std::size_t>(u)]));
           assigned_ = true;
         }
       }
@@ -134,6 +164,13 @@ void CoachAgent::on_datagram(std::string_view text, std::vector<std::string>& ou
       else if (!p->change_type.type && !p->change_type.goalie)
         opponent_estimator_.reset(p->change_type.unum);
       return;
+    case PerceptKind::Ok: {
+      // (ok change_player_type UNUM TYPE): the server's confirmation of our change.
+      int unum = 0, type = -1;
+      if (std::sscanf(p->ok_text.c_str(), "change_player_type %d %d", &unum, &type) == 2 && unum >= 1 && unum <= 11)
+        current_types_[static_cast<std::size_t>(unum)] = type;
+      return;
+    }
     case PerceptKind::Think: out.emplace_back("(done)"); return;
     case PerceptKind::Error:
       if (!p->error.warning) ++errors_;

@@ -3,6 +3,7 @@
 
 #include <time.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include <fmt/format.h>
@@ -34,11 +35,30 @@ bool PlayerAgent::see_due_this_cycle() const {
   return wm_.cycle() - last_see_cycle_ >= interval;
 }
 
+void PlayerAgent::start_cycle_from(int cycle) {
+  if (synch_ || !connected_ || cycle <= wm_.cycle() || wm_.last_sense_body_cycle() < 0) return;
+  const int before = wm_.cycle();
+  wm_.catch_up_to(cycle);
+  if (wm_.cycle() == before) return;
+  ++faults_.see_started;
+  predicted_in_row_ = 0;
+  if (cycle_due_ms_ >= 0) cycle_due_ms_ += static_cast<std::int64_t>(wm_.cycle() - before) * wm_.sp().simulator_step;
+}
+
 void PlayerAgent::on_datagram(std::string_view text, std::vector<std::string>& out) {
   if (finished_) return;
+  last_rx_ms_ = now_ms_;
   auto p = parse_percept(text, wm_.sp());
   if (!p) {
     ++stats_.parse_failures;
+    return;
+  }
+  if (!connected_ && p->kind != PerceptKind::Init && p->kind != PerceptKind::Error &&
+      ++datagrams_before_init_ >= cfg_.init_lost_after) {
+    // The server talks to us, so it accepted an init whose reply got lost: without it the
+    // side and uniform number are unknown, and a second init would be refused.
+    failure_ = "the server's reply to our init was lost: it sends to us, but our side and uniform number are unknown";
+    finished_ = true;
     return;
   }
   switch (p->kind) {
@@ -58,35 +78,69 @@ void PlayerAgent::on_datagram(std::string_view text, std::vector<std::string>& o
       if (stats_.first_errors.size() < 10)
         stats_.first_errors.push_back((p->error.warning ? "warning " : "error ") + p->error.text);
       // A refused connection is final.
-      if (!connected_ && !p->error.warning) finished_ = true;
+      if (!connected_ && !p->error.warning) {
+        failure_ = p->error.text == "only_init_allowed_on_init_port"
+                       ? "the server's reply to our init was lost (a repeated init was refused: " + p->error.text + ")"
+                       : "the server refused the init: " + p->error.text;
+        finished_ = true;
+      }
       return;
     case PerceptKind::ServerParam:
       wm_.update(*p, text);
       if (wm_.sp().synch_mode) synch_ = true;
       return;
-    case PerceptKind::SenseBody:
+    case PerceptKind::SenseBody: {
+      if (connected_ && p->sense_body.time < wm_.last_sense_body_cycle()) {
+        ++faults_.late_sense_body;  // older than one we have: stale
+        return;
+      }
+      const bool late = wm_.predicted_cycle() && p->sense_body.time <= wm_.cycle();
+      const int predicted_to = wm_.cycle();
       wm_.update(*p, text);
-      sense_ms_ = now_ms_;
-      ++sense_serial_;
-      see_arrived_ = false;
+      predicted_in_row_ = 0;
+      if (late) ++faults_.late_sense_body;
+      if (late && p->sense_body.time < predicted_to) cycle_due_ms_ = now_ms_;  // our clock ran ahead
+      if (!late) {
+        cycle_due_ms_ = now_ms_;
+        see_arrived_ = false;
+      }
       if (!told_brain_) {
         brain_->on_connect(wm_);
         told_brain_ = true;
       }
-      if (!synch_ && !see_due_this_cycle()) decide(out, false);
+      if (pending_see_) {
+        // The see that came first: now in its cycle, or stale.
+        Percept see = std::move(*pending_see_);
+        pending_see_.reset();
+        if (see.see.time == p->sense_body.time) {
+          take_see(see, out);
+          return;
+        }
+        if (see.see.time > p->sense_body.time) {
+          pending_see_ = std::move(see);
+        }
+      }
+      if (!synch_ && !cycle_decided() && !see_due_this_cycle()) decide(out, false);
       return;
+    }
     case PerceptKind::See:
-      wm_.update(*p, text);
-      last_see_cycle_ = p->see.time;
-      see_arrived_ = true;
-      if (!synch_ && decided_serial_ != sense_serial_) decide(out, false);
+      if (!synch_ && connected_ && p->see.time < wm_.last_sense_body_cycle()) return;  // stale
+      if (!synch_ && connected_ && wm_.last_sense_body_cycle() >= 0 && p->see.time > wm_.cycle()) {
+        // Ahead of its sense_body: most often only reordered on the way; wait a little for it.
+        if (pending_see_) take_see(*pending_see_, out);
+        pending_see_ = std::move(*p);
+        pending_see_ms_ = now_ms_;
+        return;
+      }
+      take_see(*p, out);
       return;
     case PerceptKind::Think:
       synch_ = true;
-      if (decided_serial_ != sense_serial_) decide(out, true);
+      if (!cycle_decided()) decide(out, true);
       else out.emplace_back("(done)");
       return;
     case PerceptKind::Hear:
+      if (p->hear.sender != HearSender::Referee) start_cycle_from(p->hear.time);
       wm_.update(*p, text);
       if (p->hear.sender == HearSender::Referee && p->hear.message == "time_over") {
         out.emplace_back("(bye)");
@@ -99,14 +153,51 @@ void PlayerAgent::on_datagram(std::string_view text, std::vector<std::string>& o
   }
 }
 
+void PlayerAgent::take_see(const Percept& p, std::vector<std::string>& out) {
+  start_cycle_from(p.see.time);
+  wm_.update(p, {});
+  last_see_cycle_ = p.see.time;
+  see_arrived_ = true;
+  if (!synch_ && !cycle_decided() && wm_.last_sense_body_cycle() >= 0) decide(out, false);
+}
+
 void PlayerAgent::on_tick(std::int64_t now_ms, std::vector<std::string>& out) {
   now_ms_ = now_ms;
-  if (finished_ || synch_ || sense_ms_ < 0) return;
-  if (decided_serial_ != sense_serial_ && now_ms - sense_ms_ >= cfg_.rt_deadline_ms) decide(out, false);
+  if (finished_ || synch_ || cycle_due_ms_ < 0) return;
+  if (pending_see_ && now_ms - pending_see_ms_ >= cfg_.see_wait_ms) {
+    // Its sense_body is lost (or very late): the see starts the cycle.
+    Percept see = std::move(*pending_see_);
+    pending_see_.reset();
+    take_see(see, out);
+  }
+  const ServerParams& sp = wm_.sp();
+  // Regulation time over and the server silent: its time_over was lost.
+  if (wm_.last_sense_body_cycle() >= sp.half_time_cycles() * sp.nr_normal_halfs &&
+      now_ms - last_rx_ms_ >= cfg_.end_silence_ms) {
+    ended_silently_ = true;
+    finished_ = true;
+    out.emplace_back("(bye)");
+    return;
+  }
+  if (!cycle_decided() && now_ms - cycle_due_ms_ >= cfg_.rt_deadline_ms) decide(out, false);
+  const std::int64_t step = std::max(1, sp.simulator_step);
+  if (wm_.game_mode().is_play_on() && now_ms - cycle_due_ms_ >= step + cfg_.rt_late_ms &&
+      predicted_in_row_ < cfg_.rt_max_predicted) {
+    // No message of the next cycle yet: act on the prediction, as the server will not wait.
+    wm_.predict_next_cycle();
+    cycle_due_ms_ += step;
+    ++predicted_in_row_;
+    ++faults_.predicted_cycles;
+    decide(out, false);
+  }
 }
 
 void PlayerAgent::decide(std::vector<std::string>& out, bool with_done) {
-  decided_serial_ = sense_serial_;
+  if (decided_any_ && wm_.game_mode().is_play_on() && wm_.cycle() > last_decided_cycle_ + 1)
+    faults_.skipped_cycles += wm_.cycle() - last_decided_cycle_ - 1;
+  decided_time_ = wm_.time();
+  decided_any_ = true;
+  last_decided_cycle_ = wm_.cycle();
   CommandSet cmds;
   if (wm_.cycle() >= 0 && connected_) {
     const auto t0 = std::chrono::steady_clock::now();

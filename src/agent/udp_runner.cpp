@@ -3,6 +3,7 @@
 
 #include <poll.h>
 
+#include <algorithm>
 #include <array>
 #include <asio.hpp>
 #include <chrono>
@@ -42,6 +43,7 @@ Result<UdpRunStats> run_udp(Client& client, const UdpRunnerOptions& opt, const s
   int attempts = 1;
   bool got_reply = false;
   std::int64_t last_rx = 0, last_tick = 0, last_init = 0;
+  std::int64_t init_wait = std::max(1, opt.init_retry_ms);
   std::array<char, 16384> buf{};
   std::vector<std::string> out;
   while (!client.finished()) {
@@ -76,12 +78,14 @@ Result<UdpRunStats> run_udp(Client& client, const UdpRunnerOptions& opt, const s
       client.on_tick(t, out);
       for (const auto& m : out) send(m);
     }
-    if (!got_reply && t - last_init >= opt.init_retry_ms) {
-      if (attempts >= opt.init_attempts) {
+    if (!got_reply && t - last_init >= init_wait) {
+      if (attempts >= opt.init_attempts || t >= opt.silence_timeout_ms) {
         st.timed_out = true;
+        st.no_reply = true;
         break;
       }
       last_init = t;
+      init_wait = std::min<std::int64_t>(init_wait * 2, std::max(opt.init_retry_ms, opt.init_retry_max_ms));
       ++attempts;
       send(init);
     }
@@ -90,6 +94,7 @@ Result<UdpRunStats> run_udp(Client& client, const UdpRunnerOptions& opt, const s
       break;
     }
   }
+  st.init_attempts = attempts;
   return st;
 }
 

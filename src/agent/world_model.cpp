@@ -198,6 +198,7 @@ void WorldModel::set_identity(Side side, int unum, bool goalie, std::string team
 void WorldModel::set_play_mode(std::string_view mode_name) {
   GameMode m = parse_game_mode(mode_name, side_);
   if (m.type == PlayModeType::Other) return;  // cards and other announcements
+  mode_cycle_ = time_.cycle;
   if (m.type == PlayModeType::AfterGoal) {
     // "goal_l_N": N is the scoring team's new score.
     const auto us = mode_name.rfind('_');
@@ -300,10 +301,37 @@ void WorldModel::predict_objects() {
 }
 
 void WorldModel::update_sense_body(const SenseBody& sb) {
+  // The sense_body of a predicted cycle: start again from the state before the prediction
+  // (the other objects were already carried forward); the turn/move sent in the predicted
+  // cycle act on the next one.
+  // A sense_body older than the predicted cycle (the server was slower than our clock) also
+  // replaces it: the cycle goes back to the server's, the others stay ahead by the extra steps.
+  const bool replaces_prediction = predicted_cycle() && sb.time <= time_.cycle && sb.time > sense_time_;
+  std::optional<double> turn_after;
+  std::optional<Vec2> move_after;
+  if (replaces_prediction) {
+    turn_after = last_turn_moment_;
+    move_after = last_move_;
+    self_ = self_before_prediction_;
+    last_turn_moment_ = turn_before_prediction_;
+    last_move_ = move_before_prediction_;
+  }
+  predicted_time_ = -1;
   const Vec2 old_vel = self_.vel;
   const double old_speed = old_vel.r();
-  new_cycle(sb.time);
+  if (replaces_prediction) time_.cycle = sb.time;
+  if (!replaces_prediction) {
+    // Cycles whose sense_body never came (and were not predicted): carry everything forward.
+    const PlayerType& ty = self_type();
+    for (int k = time_.cycle + 1; mode_.is_play_on() && sense_time_ >= 0 && k < sb.time && k < time_.cycle + 10; ++k) {
+      predict_objects();
+      if (self_.pos_count < kUnknownCount) self_.pos += self_.vel * ty.player_decay;
+    }
+    new_cycle(sb.time);
+  }
   sense_time_ = sb.time;
+  check_lost_commands(sb);
+  infer_mode_from_sense_body(sb);
   const PlayerType& t = self_type();
 
   // Body: previous body plus the expected effect of the turn we sent (spec 4.4).
@@ -325,8 +353,8 @@ void WorldModel::update_sense_body(const SenseBody& sb) {
     self_.pos_error += 0.02 + 0.05 * sb.speed;
     ++self_.pos_count;
   }
-  last_move_.reset();
-  last_turn_moment_.reset();
+  last_move_ = move_after;
+  last_turn_moment_ = turn_after;
 
   self_.view_quality = sb.view_quality;
   self_.view_width = sb.view_width;
@@ -598,6 +626,7 @@ void WorldModel::update_see(const See& see) {
   update_ball_from_see(see);
   update_players_from_see(see);
   update_derived();
+  infer_mode_from_see();
 }
 
 void WorldModel::update_derived() {
@@ -650,6 +679,7 @@ void WorldModel::update_hear(const Hear& h) {
   m.text = h.message;
   if (h.sender == HearSender::Referee) {
     set_play_mode(h.message);
+    mode_cycle_ = std::max(mode_cycle_, h.time);  // it may come before the sense_body of its cycle
   } else if (h.sender == HearSender::Teammate && !h.partial) {
     decode_say(m);
   } else if (h.sender == HearSender::OnlineCoach && h.coach_side == side_) {
@@ -737,6 +767,7 @@ bool WorldModel::update(const Percept& p, std::string_view text) {
 }
 
 void WorldModel::update_after_commands(const CommandSet& c) {
+  note_sent(c);
   last_turn_moment_.reset();
   last_move_.reset();
   switch (c.body()) {
@@ -744,7 +775,10 @@ void WorldModel::update_after_commands(const CommandSet& c) {
     case BodyCommand::Move: last_move_ = Vec2{c.arg1(), c.arg2()}; break;
     case BodyCommand::Kick:
       // The ball leaves with an unknown velocity: let the next see re-estimate it.
-      if (self_.kickable) ball_.vel_count = kUnknownCount;
+      if (self_.kickable) {
+        sent_.ball_vel_count = ball_.vel_count;
+        ball_.vel_count = kUnknownCount;
+      }
       break;
     default: break;
   }

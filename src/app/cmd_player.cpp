@@ -1,5 +1,8 @@
 // `gliders player --team NAME [--host H] [--port P] [--goalie] [--version V] [--policy base|gliders|...]
-//  [--reconnect UNUM] [--debug DIR]`: one player over UDP against an rcssserver-protocol server.
+//  [--reconnect UNUM] [--debug DIR] [--server-timeout S]`: one player over UDP against an
+//  rcssserver-protocol server. Exit codes: 0 after the game, 1 when it could not play (no
+//  answer to the init, init refused or its reply lost), 3 when the server went silent
+//  mid-game (stopped, or restarted: a team does not reconnect to a new server, it exits).
 #include <fmt/core.h>
 
 #include <atomic>
@@ -27,6 +30,7 @@ struct PlayerArgs {
   double version = 19.0;
   std::string debug_dir;
   bool debug_think_time = false;
+  double server_timeout = 5.0;
 };
 }  // namespace
 
@@ -45,6 +49,8 @@ Run add_player(CLI::App& app) {
   sub->add_option("--debug", a->debug_dir,
                   "write the decision debug stream (docs/debug-format.md) to DIR/<team>-<side>-<unum>.jsonl");
   sub->add_flag("--debug-think-time", a->debug_think_time, "add the wall-clock think time to each debug line");
+  sub->add_option("--server-timeout", a->server_timeout, "exit when the server has been silent this many seconds")
+      ->capture_default_str()->check(CLI::Range(0.1, 3600.0));
   return [a]() -> int {
     agent::PlayerConfig cfg;
     cfg.team = a->team;
@@ -59,17 +65,37 @@ Run add_player(CLI::App& app) {
     agent::UdpRunnerOptions opt;
     opt.host = a->host;
     opt.port = a->port;
+    opt.silence_timeout_ms = static_cast<int>(a->server_timeout * 1000.0);
     auto r = agent::run_udp(player, opt, &g_player_stop);
     if (!r) {
       fmt::print(stderr, "gliders player: {}\n", r.error().to_string());
       return 1;
     }
     const auto& s = player.stats();
-    fmt::print(stderr, "gliders player {} {}: {} thinks, mean think {:.3f} ms, {} errors{}\n", a->team,
-               player.world().self().unum, s.thinks,
-               s.thinks ? static_cast<double>(s.think_ns_total) / static_cast<double>(s.thinks) / 1e6 : 0.0,
-               s.errors, r->timed_out ? " (server went silent)" : "");
+    const auto& f = player.faults();
+    const auto& lost = player.world().lost_commands();
+    fmt::print(stderr,
+               "gliders player {} {}: {} thinks, mean think {:.3f} ms, {} errors; {} cycles predicted, {} started "
+               "from a see, {} late sense_body; lost or late commands: {} kick, {} dash, {} turn, {} say\n",
+               a->team, player.world().self().unum, s.thinks,
+               s.thinks ? static_cast<double>(s.think_ns_total) / static_cast<double>(s.thinks) / 1e6 : 0.0, s.errors,
+               f.predicted_cycles, f.see_started, f.late_sense_body, lost.kick, lost.dash, lost.turn, lost.say);
     for (const auto& e : s.first_errors) fmt::print(stderr, "  {}\n", e);
+    if (!player.failure().empty()) {
+      fmt::print(stderr, "gliders player: {}\n", player.failure());
+      return 1;
+    }
+    if (r->no_reply) {
+      fmt::print(stderr, "gliders player: no answer from {}:{} to {} inits\n", a->host, a->port, r->init_attempts);
+      return 1;
+    }
+    if (r->timed_out) {
+      fmt::print(stderr, "gliders player: the server at {}:{} has been silent for {:g} s (stopped or restarted); exiting\n",
+                 a->host, a->port, a->server_timeout);
+      return 3;
+    }
+    if (player.ended_without_time_over())
+      fmt::print(stderr, "gliders player: the game is over (its time_over did not arrive)\n");
     return player.connected() ? 0 : 1;
   };
 }

@@ -8,6 +8,10 @@
 // It estimates the opponents' types from see_global (type_estimator.h) and tells its players
 // with a freeform message whenever the estimates changed and play is stopped.
 // In synch mode it answers (think) with (done).
+// Under network faults (real time): a missed see_global only loses that observation (the type
+// estimator uses consecutive cycles only); a change_player_type that the server did not
+// confirm is sent again (up to 3 times, before the kick-off); after the regulation time a
+// silent server ends the coach (time_over lost).
 #include <array>
 #include <cstdint>
 #include <string>
@@ -25,6 +29,8 @@ struct CoachConfig {
   std::string team = "gliders";
   double version = 19.0;
   bool assign_types = true;
+  int end_silence_ms = 1000;      ///< after the regulation time: silence that ends the game
+  int confirm_wait_cycles = 10;   ///< see_globals to wait for the type changes' confirmation
 };
 
 /// Type per unum (index 1..11) chosen for `types` under `pp` (pt_max); index 0 unused.
@@ -38,9 +44,16 @@ class CoachAgent : public Client {
   ServerPort port() const override { return ServerPort::OnlineCoach; }
   std::string init_message() override;
   void on_datagram(std::string_view text, std::vector<std::string>& out) override;
+  void on_tick(std::int64_t now_ms, std::vector<std::string>& out) override;
   bool finished() const override { return finished_; }
+  /// Type changes sent again because the server had not confirmed them.
+  int type_changes_resent() const { return resent_; }
+  bool ended_without_time_over() const { return ended_silently_; }
+  /// see_global cycles that never arrived (real time).
+  int missed_see_globals() const { return missed_see_; }
 
   const std::string& team_name() const { return cfg_.team; }
+  bool connected() const { return connected_; }
   Side side() const { return side_; }
   const GlobalState& last_see() const { return see_; }
   int errors() const { return errors_; }
@@ -67,7 +80,12 @@ class CoachAgent : public Client {
   TypeEstimator opponent_estimator_;
   std::string sent_opponent_types_ = encode_opponent_types(std::array<int, 12>{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1});
   int type_messages_ = 0;
+  std::array<int, 12> chosen_{};
+  int see_since_assign_ = 0, resend_rounds_ = 0, resent_ = 0, missed_see_ = 0;
+  std::int64_t now_ms_ = 0, last_rx_ms_ = -1;
+  bool ended_silently_ = false;
   void tell_opponent_types(std::vector<std::string>& out);
+  void confirm_types(std::vector<std::string>& out);
 };
 
 }  // namespace gliders::agent

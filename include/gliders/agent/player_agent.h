@@ -6,11 +6,19 @@
 //    commands followed by (done) in one datagram;
 //  - real-time mode: as soon as the cycle's sense_body and, when one is due this cycle, its see
 //    have arrived (with synch_see the see comes right after the sense_body); on_tick() sends
-//    anyway once `rt_deadline_ms` have passed since the sense_body.
-// It finishes after time_over (saying bye), after a fatal init error, or after (bye).
+//    anyway once `rt_deadline_ms` have passed since the sense_body. Under network faults it
+//    still acts once per cycle: a see without its sense_body starts the cycle from the see
+//    (the model predicts up to it), and when no message of the next cycle has come
+//    `rt_late_ms` after the cycle was due, the model predicts that cycle and the agent acts on
+//    the prediction (in play_on, at most `rt_max_predicted` cycles in a row).
+// It finishes after time_over (saying bye), after a fatal init error (failure() says why),
+// after (bye), or when the regulation time is over and the server has been silent for
+// `end_silence_ms` (time_over lost).
+// Faults are counted in FaultStats (also the world model's lost_commands()).
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -28,6 +36,11 @@ struct PlayerConfig {
   int reconnect_unum = 0;      ///< > 0: send (reconnect TEAM UNUM) instead of init
   int rt_deadline_ms = 40;     ///< real-time: decide at the latest this long after sense_body
   bool default_say = true;     ///< say the ball / own position when the brain says nothing
+  int rt_late_ms = 45;         ///< real-time: predict a cycle this long after it was due
+  int see_wait_ms = 20;        ///< real-time: a see ahead of its sense_body waits this long for it
+  int rt_max_predicted = 5;    ///< real-time: predicted cycles in a row at most
+  int end_silence_ms = 1000;   ///< after the regulation time: silence that ends the game
+  int init_lost_after = 30;    ///< datagrams without an init reply: the reply was lost
   /// Debug stream (agent/debug_stream.h): called after each think() whose trace is of the
   /// current cycle. Empty = off, no cost.
   std::function<void(const DecisionTrace&, const WorldModel&)> on_trace;
@@ -45,6 +58,14 @@ struct AgentStats {
   std::vector<std::string> first_errors;  ///< up to 10 error/warning texts
 };
 
+/// What the agent did about missing or late messages (real time).
+struct FaultStats {
+  std::int64_t predicted_cycles = 0;  ///< cycles acted on from the model's prediction
+  std::int64_t see_started = 0;       ///< cycles started from a see (sense_body missing or late)
+  std::int64_t late_sense_body = 0;   ///< sense_bodys that came after their cycle was predicted
+  std::int64_t skipped_cycles = 0;    ///< cycles with no decision at all
+};
+
 class PlayerAgent : public Client {
  public:
   PlayerAgent(PlayerConfig cfg, std::unique_ptr<Brain> brain);
@@ -60,6 +81,11 @@ class PlayerAgent : public Client {
   const std::string& team_name() const { return cfg_.team; }
   bool connected() const { return connected_; }
   bool synch_mode() const { return synch_; }
+  const FaultStats& faults() const { return faults_; }
+  /// Why the agent stopped when it could not play (refused or lost init), else empty.
+  const std::string& failure() const { return failure_; }
+  /// The game ended without a time_over (lost): the regulation time was over and the server silent.
+  bool ended_without_time_over() const { return ended_silently_; }
 
  private:
   void decide(std::vector<std::string>& out, bool with_done);
@@ -72,10 +98,27 @@ class PlayerAgent : public Client {
   bool connected_ = false, finished_ = false, synch_ = false, told_brain_ = false;
   bool sent_setup_ = false;
   // real-time bookkeeping
-  std::int64_t now_ms_ = 0, sense_ms_ = -1;
-  int sense_serial_ = 0, decided_serial_ = -1;
+  std::int64_t now_ms_ = 0;
   bool see_arrived_ = false;
   int last_see_cycle_ = -1;
+  // fault handling
+  FaultStats faults_;
+  std::string failure_;
+  bool ended_silently_ = false;
+  std::int64_t last_rx_ms_ = 0;
+  std::int64_t cycle_due_ms_ = -1;   ///< when the current cycle's sense_body came (or was due)
+  int predicted_in_row_ = 0;
+  int datagrams_before_init_ = 0;
+  GameTime decided_time_{-1, 0};
+  bool decided_any_ = false;
+  int last_decided_cycle_ = -1;
+  bool cycle_decided() const { return decided_any_ && decided_time_ == wm_.time(); }
+  /// A see or hear of a cycle ahead of the model (its sense_body missing or late).
+  void start_cycle_from(int cycle);
+  /// A see, in its cycle (real time: after that cycle's sense_body or once it stopped waiting).
+  void take_see(const Percept& p, std::vector<std::string>& out);
+  std::optional<Percept> pending_see_;  ///< a see that came before its sense_body (reordered)
+  std::int64_t pending_see_ms_ = 0;
   int say_phase_ = 0;
 };
 

@@ -17,13 +17,19 @@ struct UdpRunnerOptions {
   int port = 6000;
   int tick_ms = 10;
   int silence_timeout_ms = 5000;  ///< give up when the server is silent this long
-  int init_retry_ms = 1000;       ///< resend the init while nothing came back
-  int init_attempts = 5;
+  /// While nothing came back the init is sent again, first after init_retry_ms, then after
+  /// twice the previous wait (at most init_retry_max_ms), init_attempts times in all and never
+  /// after silence_timeout_ms: a lost init costs a retry, a missing server a bounded wait.
+  int init_retry_ms = 250;
+  int init_retry_max_ms = 2000;
+  int init_attempts = 8;
 };
 
 struct UdpRunStats {
   std::int64_t received = 0, sent = 0;
-  bool timed_out = false;    ///< stopped because the server went silent
+  bool timed_out = false;    ///< stopped because the server went silent (or never answered)
+  bool no_reply = false;     ///< ... and it never answered the init
+  int init_attempts = 0;     ///< inits sent
   bool interrupted = false;  ///< stopped by `stop`
 };
 

@@ -127,6 +127,13 @@ struct PlayerObject {
   double angle_from_self = 0.0;
 };
 
+/// Commands that the server did not execute by the next sense_body, from its counters (spec
+/// 4.19): lost on the way, or late (executed a cycle later). helios-base logs "lost kick?".
+struct LostCommands {
+  int kick = 0, dash = 0, turn = 0, tackle = 0, catch_ = 0, move = 0, say = 0, turn_neck = 0;
+  int total() const { return kick + dash + turn + tackle + catch_ + move + say + turn_neck; }
+};
+
 struct HeardMessage {
   int time = 0;
   HearSender sender = HearSender::Referee;
@@ -213,6 +220,22 @@ class WorldModel {
   /// Records the commands the brain sent this cycle, used to predict the next cycle's state.
   void update_after_commands(const CommandSet& commands);
 
+  // ---------------- faults (world_model_faults.cpp) ----------------
+  /// Real time, no sense_body for the next cycle yet (lost or late): carries the model one
+  /// cycle forward by prediction (self by its velocity and the last turn, the others as every
+  /// cycle). If that cycle's sense_body comes later it replaces the predicted self state.
+  void predict_next_cycle();
+  /// True while the current cycle is a prediction (no sense_body of it has arrived).
+  bool predicted_cycle() const { return predicted_time_ >= 0 && predicted_time_ == time_.cycle; }
+  /// The current cycle was reached from a see or hear before its sense_body: predict up to `cycle`
+  /// (at most 10 cycles; nothing when `cycle` is not ahead).
+  void catch_up_to(int cycle);
+  const LostCommands& lost_commands() const { return lost_; }
+  /// Real time only: play modes inferred because their referee message was evidently lost: a
+  /// kick-off whose clock runs, a set play whose ball is seen moving fast, a stoppage whose
+  /// clock runs again. A referee message that does arrive always wins.
+  int inferred_modes() const { return inferred_modes_; }
+
   /// For tests and diagnostics: the localisation of the last see (team frame), if any.
   std::optional<Vec2> last_see_position() const { return last_see_pos_; }
 
@@ -225,6 +248,13 @@ class WorldModel {
   void update_derived();
   void decode_say(const HeardMessage& m);
   PlayerObject* find_or_add(std::vector<PlayerObject>& list, Team team, int unum);
+  /// Compares the sense_body counters with the commands sent since the last one (faults).
+  void check_lost_commands(const SenseBody& sb);
+  /// Counts a sent command set for check_lost_commands (faults).
+  void note_sent(const CommandSet& c);
+  /// The play-mode inferences (faults) from a sense_body (before its counters are taken) / a see.
+  void infer_mode_from_sense_body(const SenseBody& sb);
+  void infer_mode_from_see();
 
   ServerParams sp_;
   PlayerParams pp_;
@@ -253,6 +283,19 @@ class WorldModel {
   std::optional<Vec2> last_move_;
   std::optional<std::pair<double, double>> last_kick_;
   double last_turn_neck_ = 0.0;
+
+  // faults: commands sent since the last sense_body, and the self state before a prediction
+  struct SentSince {
+    int kick = 0, dash = 0, turn = 0, tackle = 0, catch_ = 0, move = 0, say = 0, turn_neck = 0;
+    int ball_vel_count = kUnknownCount;  ///< the ball's vel_count before our last kick
+  } sent_;
+  LostCommands lost_;
+  int inferred_modes_ = 0;
+  int mode_cycle_ = 0;  ///< the cycle in which the current play mode began
+  int predicted_time_ = -1;
+  SelfState self_before_prediction_;
+  std::optional<double> turn_before_prediction_;
+  std::optional<Vec2> move_before_prediction_;
 };
 
 // ------------------------------------------------------------------------------------------

@@ -1,0 +1,343 @@
+// The player and the coach under network faults (real time): a missing sense_body, a see
+// before its sense_body, commands that the counters show were lost, a lost or refused init, a
+// lost time_over, unconfirmed type changes; the UDP runner's init backoff.
+#include <gtest/gtest.h>
+#include <poll.h>
+
+#include <asio.hpp>
+#include <thread>
+
+#include "gliders/agent/brain.h"
+#include "gliders/agent/coach_agent.h"
+#include "gliders/agent/player_agent.h"
+#include "gliders/agent/udp_runner.h"
+#include "gliders/core/player_type.h"
+
+using namespace gliders;
+using namespace gliders::agent;
+
+namespace {
+class TurnBrain : public Brain {
+ public:
+  explicit TurnBrain(int* n) : n_(n) {}
+  void think(const WorldModel&, CommandSet& out) override {
+    ++*n_;
+    out.turn(20);
+  }
+
+ private:
+  int* n_;
+};
+
+std::string sense(int t, int turns = 0, int kicks = 0, double speed = 0) {
+  return "(sense_body " + std::to_string(t) + " (view_mode high normal) (stamina 8000 1 130600) (speed " +
+         std::to_string(speed) + " 0) (head_angle 0) (kick " + std::to_string(kicks) +
+         ") (dash 0) (turn " + std::to_string(turns) +
+         ") (say 0) (turn_neck 0) (catch 0) (move 0) (change_view 0) (change_focus 0) (arm (movable 0) "
+         "(expires 0) (target 0 0) (count 0)) (focus (target none) (count 0)) (tackle (expires 0) "
+         "(count 0)) (collision none) (foul (charged 0) (card none)) (focus_point 0 0))";
+}
+
+/// A connected real-time player in play_on at cycle 1 (sense_body at 1000 ms, decided).
+struct Playing {
+  int thinks = 0;
+  PlayerAgent agent;
+  std::vector<std::string> out;
+  explicit Playing(PlayerConfig cfg = {}) : agent(with_defaults(cfg), std::make_unique<TurnBrain>(&thinks)) {
+    agent.on_datagram("(init l 5 play_on)", out);
+    agent.on_tick(1000, out);
+    agent.on_datagram(sense(1), out);
+    agent.on_tick(1041, out);  // no see came: the deadline decides
+  }
+  static PlayerConfig with_defaults(PlayerConfig c) {
+    c.default_say = false;
+    return c;
+  }
+};
+}  // namespace
+
+TEST(PlayerFaults, PredictsTheNextCycleWhenItsSenseBodyIsMissingAndActs) {
+  Playing p;
+  ASSERT_EQ(p.thinks, 1);
+  p.out.clear();
+  p.agent.on_tick(1100, p.out);
+  p.agent.on_tick(1140, p.out);
+  EXPECT_EQ(p.thinks, 1);  // not late yet
+  p.agent.on_tick(1146, p.out);
+  EXPECT_EQ(p.thinks, 2);  // cycle 2 from the prediction
+  EXPECT_EQ(p.agent.world().cycle(), 2);
+  EXPECT_TRUE(p.agent.world().predicted_cycle());
+  EXPECT_EQ(p.agent.faults().predicted_cycles, 1);
+  ASSERT_FALSE(p.out.empty());
+  EXPECT_EQ(p.out.back(), "(turn 20)");
+  // The late sense_body of cycle 2 replaces the prediction; no second decision.
+  p.agent.on_datagram(sense(2, 1), p.out);
+  EXPECT_EQ(p.thinks, 2);
+  EXPECT_EQ(p.agent.world().cycle(), 2);
+  EXPECT_FALSE(p.agent.world().predicted_cycle());
+  EXPECT_EQ(p.agent.faults().late_sense_body, 1);
+  // A stale sense_body of an older cycle changes nothing.
+  p.agent.on_datagram(sense(1), p.out);
+  EXPECT_EQ(p.agent.world().cycle(), 2);
+  EXPECT_EQ(p.agent.faults().late_sense_body, 2);
+  // The cycle clock went on by one step: cycle 3 is predicted 100 ms later, not at once.
+  p.agent.on_tick(1200, p.out);
+  EXPECT_EQ(p.thinks, 2);
+  p.agent.on_tick(1246, p.out);
+  EXPECT_EQ(p.thinks, 3);
+  EXPECT_EQ(p.agent.world().cycle(), 3);
+}
+
+TEST(PlayerFaults, StopsPredictingAfterTheLimit) {
+  PlayerConfig cfg;
+  cfg.rt_max_predicted = 3;
+  Playing p(cfg);
+  for (std::int64_t t = 1050; t < 3000; t += 10) p.agent.on_tick(t, p.out);
+  EXPECT_EQ(p.agent.faults().predicted_cycles, 3);
+  EXPECT_EQ(p.agent.world().cycle(), 4);
+  EXPECT_EQ(p.thinks, 4);
+}
+
+TEST(PlayerFaults, ASenseBodyBehindThePredictionTakesTheCycleBack) {
+  Playing p;
+  p.agent.on_tick(1146, p.out);
+  p.agent.on_tick(1246, p.out);
+  EXPECT_EQ(p.agent.world().cycle(), 3);  // two cycles predicted: the server is slow
+  p.agent.on_tick(1260, p.out);
+  p.agent.on_datagram(sense(2, 1), p.out);
+  EXPECT_EQ(p.agent.world().cycle(), 2);
+  EXPECT_FALSE(p.agent.world().predicted_cycle());
+  EXPECT_EQ(p.thinks, 3);
+  p.agent.on_tick(1301, p.out);  // a see was due: the deadline decides cycle 2 again, as the server has it
+  EXPECT_EQ(p.thinks, 4);
+  p.agent.on_tick(1390, p.out);
+  EXPECT_EQ(p.agent.world().cycle(), 2);  // the cycle clock restarted at the sense_body
+  p.agent.on_tick(1406, p.out);
+  EXPECT_EQ(p.agent.world().cycle(), 3);
+}
+
+TEST(PlayerFaults, ASeeWithoutItsSenseBodyStartsTheCycle) {
+  Playing p;
+  p.agent.on_tick(1110, p.out);
+  p.agent.on_datagram("(see 2 ((f c) 10 0) ((l r) 40 10))", p.out);
+  EXPECT_EQ(p.agent.world().cycle(), 1);  // it waits a little for its sense_body
+  p.agent.on_tick(1125, p.out);
+  EXPECT_EQ(p.agent.world().cycle(), 1);
+  p.agent.on_tick(1131, p.out);  // which is lost: the see starts cycle 2
+  EXPECT_EQ(p.agent.world().cycle(), 2);
+  EXPECT_EQ(p.agent.faults().see_started, 1);
+  EXPECT_EQ(p.thinks, 2);  // acted at the see
+  // No prediction of cycle 3 before it is due.
+  p.agent.on_tick(1146, p.out);
+  EXPECT_EQ(p.agent.world().cycle(), 2);
+  EXPECT_EQ(p.thinks, 2);
+}
+
+TEST(PlayerFaults, ASeeOvertakingItsSenseBodyIsTakenAfterIt) {
+  Playing p;
+  p.agent.on_tick(1110, p.out);
+  p.agent.on_datagram("(see 2 ((f c) 10 0) ((l r) 40 10))", p.out);
+  p.agent.on_tick(1120, p.out);
+  p.agent.on_datagram(sense(2, 1), p.out);
+  EXPECT_EQ(p.agent.world().cycle(), 2);
+  EXPECT_EQ(p.agent.world().last_see_cycle(), 2);
+  EXPECT_FALSE(p.agent.world().predicted_cycle());
+  EXPECT_EQ(p.agent.faults().see_started, 0);
+  EXPECT_EQ(p.agent.faults().late_sense_body, 0);
+  EXPECT_EQ(p.thinks, 2);  // at the see, right after the sense_body
+}
+
+TEST(PlayerFaults, CountsTurnsThatTheServerDidNotExecuteAndDoesNotApplyThem) {
+  Playing p;  // decided (turn 20) in cycle 1
+  const double body = p.agent.world().self().body;
+  p.agent.on_datagram(sense(2, 0), p.out);  // turn counter unchanged: the turn was lost
+  EXPECT_EQ(p.agent.world().lost_commands().turn, 1);
+  EXPECT_DOUBLE_EQ(p.agent.world().self().body, body);
+  p.agent.on_tick(1141, p.out);  // decides (turn 20) in cycle 2
+  p.agent.on_datagram(sense(3, 1), p.out);
+  EXPECT_EQ(p.agent.world().lost_commands().turn, 1);  // executed
+  EXPECT_NEAR(p.agent.world().self().body, body + 20.0, 1e-9);
+}
+
+TEST(PlayerFaults, ALostKickKeepsTheBallEstimate) {
+  WorldModel wm;
+  wm.set_identity(Side::Left, 5, false, "T");
+  wm.set_play_mode("play_on");
+  SenseBody sb;
+  sb.time = 1;
+  wm.update_sense_body(sb);
+  CommandSet kick;
+  kick.kick(50, 0);
+  wm.update_after_commands(kick);
+  sb.time = 2;
+  wm.update_sense_body(sb);  // kick counter still 0
+  EXPECT_EQ(wm.lost_commands().kick, 1);
+  wm.update_after_commands(kick);
+  sb.time = 3;
+  sb.kick = 1;
+  wm.update_sense_body(sb);
+  EXPECT_EQ(wm.lost_commands().kick, 1);
+  EXPECT_EQ(wm.lost_commands().total(), 1);
+}
+
+TEST(PlayerFaults, ARefusedInitEndsWithAClearReason) {
+  int n = 0;
+  PlayerAgent a(PlayerConfig{}, std::make_unique<TurnBrain>(&n));
+  std::vector<std::string> out;
+  a.on_datagram("(error no_more_team_or_player_or_goalie)", out);
+  EXPECT_TRUE(a.finished());
+  EXPECT_NE(a.failure().find("refused the init: no_more_team_or_player_or_goalie"), std::string::npos) << a.failure();
+}
+
+TEST(PlayerFaults, ALostInitReplyEndsInsteadOfPlayingBlind) {
+  int n = 0;
+  PlayerConfig cfg;
+  cfg.init_lost_after = 10;
+  PlayerAgent a(cfg, std::make_unique<TurnBrain>(&n));
+  std::vector<std::string> out;
+  for (int t = 0; t < 9; ++t) a.on_datagram(sense(0), out);
+  EXPECT_FALSE(a.finished());
+  a.on_datagram(sense(0), out);
+  EXPECT_TRUE(a.finished());
+  EXPECT_NE(a.failure().find("reply to our init was lost"), std::string::npos) << a.failure();
+  EXPECT_EQ(n, 0);
+  PlayerAgent b(cfg, std::make_unique<TurnBrain>(&n));
+  b.on_datagram("(error only_init_allowed_on_init_port)", out);  // our repeated init
+  EXPECT_NE(b.failure().find("reply to our init was lost"), std::string::npos) << b.failure();
+}
+
+TEST(PlayerFaults, EndsAfterTheRegulationTimeWhenTheServerFallsSilent) {
+  Playing p;
+  const int end = p.agent.world().sp().half_time_cycles() * p.agent.world().sp().nr_normal_halfs;
+  p.agent.on_tick(2000, p.out);
+  p.agent.on_datagram(sense(end - 1), p.out);
+  p.agent.on_tick(3500, p.out);  // silent, but the game is not over: go on (predicting)
+  EXPECT_FALSE(p.agent.finished());
+  p.agent.on_tick(4000, p.out);
+  p.agent.on_datagram(sense(end), p.out);
+  p.agent.on_tick(4900, p.out);
+  EXPECT_FALSE(p.agent.finished());
+  p.agent.on_tick(5001, p.out);
+  EXPECT_TRUE(p.agent.finished());
+  EXPECT_TRUE(p.agent.ended_without_time_over());
+  EXPECT_EQ(p.out.back(), "(bye)");
+}
+
+TEST(PlayerFaults, InfersAPlayOnWhoseRefereeMessageWasLost) {
+  Playing p;  // play_on
+  p.agent.on_datagram("(hear 1 referee kick_in_l)", p.out);
+  EXPECT_EQ(p.agent.world().game_mode().type, PlayModeType::KickIn);
+  p.agent.on_datagram(sense(2), p.out);
+  // The ball seen moving fast (distance change -1.5 m/cycle, straight at us): kicked, so play_on.
+  p.agent.on_datagram("(see 2 ((f c) 10 0) ((l r) 40 10) ((b) 8 0 -1.5 0))", p.out);
+  EXPECT_EQ(p.agent.world().game_mode().type, PlayModeType::PlayOn);
+  EXPECT_EQ(p.agent.world().inferred_modes(), 1);
+}
+
+TEST(PlayerFaults, InfersTheRestartOfAStoppageWhoseClockRunsAgain) {
+  Playing p;
+  p.agent.on_datagram("(hear 1 referee goal_r_1)", p.out);
+  p.agent.on_datagram(sense(1), p.out);  // the clock stands
+  EXPECT_EQ(p.agent.world().game_mode().type, PlayModeType::AfterGoal);
+  p.agent.on_datagram(sense(2), p.out);  // it runs: the kick-off came (we are left: ours)
+  EXPECT_EQ(p.agent.world().game_mode().type, PlayModeType::KickOff);
+  EXPECT_TRUE(p.agent.world().game_mode().our_set_play());
+  EXPECT_EQ(p.agent.world().inferred_modes(), 1);
+}
+
+TEST(PlayerFaults, ASecondHalfKickOffWaitsWhileTheClockStands) {
+  Playing p;
+  p.agent.on_datagram("(hear 300 referee before_kick_off)", p.out);  // before the sense_body of 300
+  p.agent.on_datagram(sense(300), p.out);
+  p.agent.on_datagram(sense(300), p.out);
+  EXPECT_EQ(p.agent.world().game_mode().type, PlayModeType::BeforeKickOff);
+  p.agent.on_datagram(sense(301), p.out);  // its kick_off_r was lost
+  EXPECT_EQ(p.agent.world().game_mode().type, PlayModeType::PlayOn);
+}
+
+TEST(CoachFaults, CountsMissedSeeGlobalsAndEndsAfterASilentEnd) {
+  CoachConfig cfg;
+  cfg.assign_types = false;
+  CoachAgent c(cfg);
+  std::vector<std::string> out;
+  c.on_tick(0, out);
+  c.on_datagram("(init l ok)", out);
+  c.on_datagram("(see_global 5 ((g l) -52.5 0) ((g r) 52.5 0) ((b) 0 0 0 0))", out);
+  c.on_datagram("(see_global 9 ((g l) -52.5 0) ((g r) 52.5 0) ((b) 0 0 0 0))", out);
+  EXPECT_EQ(c.missed_see_globals(), 3);
+  EXPECT_EQ(c.last_see().time, 9);
+  c.on_tick(5000, out);
+  EXPECT_FALSE(c.finished());  // silent, but long before the end
+  c.on_datagram("(see_global 6000 ((g l) -52.5 0) ((g r) 52.5 0) ((b) 0 0 0 0))", out);
+  c.on_tick(5900, out);
+  EXPECT_FALSE(c.finished());
+  c.on_tick(6001, out);
+  EXPECT_TRUE(c.finished());
+  EXPECT_TRUE(c.ended_without_time_over());
+}
+
+TEST(CoachFaults, SendsAgainTheTypeChangesThatTheServerDidNotConfirm) {
+  const ServerParams sp = ServerParams::defaults();
+  const PlayerParams pp = PlayerParams::defaults();
+  CoachConfig cfg;
+  cfg.team = "T";
+  cfg.confirm_wait_cycles = 3;
+  CoachAgent c(cfg);
+  std::vector<std::string> out;
+  c.on_datagram("(init l ok)", out);
+  for (const auto& t : generate_player_types(sp, pp, 7)) c.on_datagram(player_type_message(t), out);
+  std::string players;
+  for (int u = 1; u <= 11; ++u) players += " ((p \"T\" " + std::to_string(u) + ") -10 0 0 0 0 0)";
+  const std::string see = "(see_global 0 ((b) 0 0 0 0)" + players + ")";
+  out.clear();
+  c.on_datagram(see, out);
+  ASSERT_TRUE(c.types_assigned());
+  const std::size_t sent = out.size();
+  ASSERT_GT(sent, 1u);
+  // The server confirms the first change only; the others are sent again after 3 see_globals.
+  int unum = 0, type = 0;
+  ASSERT_EQ(std::sscanf(out[0].c_str(), "(change_player_type %d %d)", &unum, &type), 2);
+  c.on_datagram("(ok change_player_type " + std::to_string(unum) + " " + std::to_string(type) + ")", out);
+  out.clear();
+  for (int i = 0; i < 3; ++i) c.on_datagram(see, out);
+  EXPECT_EQ(out.size(), sent - 1);
+  EXPECT_EQ(c.type_changes_resent(), static_cast<int>(sent - 1));
+  for (const auto& m : out) EXPECT_NE(m, "(change_player_type " + std::to_string(unum) + " " + std::to_string(type) + ")");
+  // At most three rounds, and never after the kick-off.
+  for (int i = 0; i < 30; ++i) c.on_datagram(see, out);
+  EXPECT_EQ(c.type_changes_resent(), static_cast<int>(3 * (sent - 1)));
+}
+
+TEST(UdpRunnerFaults, ResendsTheInitWithBackoffThenGivesUp) {
+  using asio::ip::udp;
+  asio::io_context io;
+  udp::socket silent(io, udp::endpoint(asio::ip::make_address("127.0.0.1"), 0));
+  int n = 0;
+  PlayerAgent agent(PlayerConfig{}, std::make_unique<TurnBrain>(&n));
+  UdpRunnerOptions opt;
+  opt.port = silent.local_endpoint().port();
+  opt.init_retry_ms = 40;
+  opt.init_retry_max_ms = 1000;
+  opt.init_attempts = 4;
+  Result<UdpRunStats> r;
+  std::thread t([&] { r = run_udp(agent, opt); });
+  std::vector<std::chrono::steady_clock::time_point> at;
+  for (int i = 0; i < 4; ++i) {
+    pollfd pf{silent.native_handle(), POLLIN, 0};
+    if (::poll(&pf, 1, 3000) <= 0) break;
+    std::array<char, 256> buf{};
+    udp::endpoint from;
+    silent.receive_from(asio::buffer(buf), from);
+    at.push_back(std::chrono::steady_clock::now());
+  }
+  t.join();
+  ASSERT_TRUE(r.has_value());
+  EXPECT_TRUE(r->no_reply);
+  EXPECT_EQ(r->init_attempts, 4);
+  ASSERT_EQ(at.size(), 4u);
+  // Waits of 40, 80, 160 ms: each gap at least 3/4 of its wait (receipt times are noisy).
+  const auto ms = [](auto d) { return std::chrono::duration_cast<std::chrono::milliseconds>(d).count(); };
+  EXPECT_GE(ms(at[1] - at[0]), 30);
+  EXPECT_GE(ms(at[2] - at[1]), 60);
+  EXPECT_GE(ms(at[3] - at[2]), 120);
+}
