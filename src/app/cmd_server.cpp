@@ -2,7 +2,9 @@
 // over UDP, rcssserver-compatible (ports 6000/6001/6002, real-time or synch mode, logs).
 #include <fmt/core.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <chrono>
 #include <csignal>
 #include <ctime>
@@ -25,7 +27,43 @@ struct ServerArgs {
   long long seed = -1;
   std::string date;
   bool quiet = false;
+  std::string cycle_timing;
 };
+
+/// The jitter of the real-time cycle starts as JSON: the intervals between consecutive starts
+/// against the nominal step, and every start (ms since the server started).
+std::string cycle_timing_json(const std::vector<std::int64_t>& starts_ns, int step_ms) {
+  std::vector<double> dev;
+  for (std::size_t i = 1; i < starts_ns.size(); ++i)
+    dev.push_back(static_cast<double>(starts_ns[i] - starts_ns[i - 1]) / 1e6 - step_ms);
+  double mean = 0, sq = 0, max_abs = 0;
+  for (double d : dev) {
+    mean += d;
+    sq += d * d;
+    max_abs = std::max(max_abs, std::fabs(d));
+  }
+  const double n = static_cast<double>(std::max<std::size_t>(1, dev.size()));
+  mean /= n;
+  const double sd = std::sqrt(std::max(0.0, sq / n - mean * mean));
+  std::vector<double> abs_dev;
+  for (double d : dev) abs_dev.push_back(std::fabs(d));
+  std::sort(abs_dev.begin(), abs_dev.end());
+  const auto pct = [&](double q) {
+    return abs_dev.empty() ? 0.0 : abs_dev[std::min(abs_dev.size() - 1, static_cast<std::size_t>(q * static_cast<double>(abs_dev.size())))];
+  };
+  // Drift: where the last start is against where it should be.
+  const double drift = starts_ns.size() < 2 ? 0.0
+                       : static_cast<double>(starts_ns.back() - starts_ns.front()) / 1e6 -
+                             static_cast<double>(starts_ns.size() - 1) * step_ms;
+  std::string out = fmt::format(
+      "{{\"cycles\":{},\"step_ms\":{},\"interval_dev_ms\":{{\"mean\":{:.4f},\"sd\":{:.4f},\"p50_abs\":{:.4f},"
+      "\"p99_abs\":{:.4f},\"max_abs\":{:.4f}}},\"drift_ms\":{:.3f},\"start_ms\":[",
+      starts_ns.size(), step_ms, mean, sd, pct(0.5), pct(0.99), max_abs, drift);
+  for (std::size_t i = 0; i < starts_ns.size(); ++i)
+    out += fmt::format("{}{:.3f}", i ? "," : "", static_cast<double>(starts_ns[i]) / 1e6);
+  out += "]}\n";
+  return out;
+}
 
 std::atomic<gliders::server::UdpServer*> g_server{nullptr};
 extern "C" void on_signal(int) {
@@ -45,6 +83,8 @@ Run add_server(CLI::App& app) {
   sub->add_option("--seed", args->seed, "simulator seed (default: the time, as rcssserver)");
   sub->add_option("--date", args->date, "date prefix of the log names (default: start time, log_date_format)");
   sub->add_flag("--quiet", args->quiet, "no progress output");
+  sub->add_option("--cycle-timing", args->cycle_timing,
+                  "real time: write the cycle starts and their jitter (JSON) to this file at the end");
   sub->add_option("options", args->options, "server::NAME=VALUE / player::NAME=VALUE options");
   return [args]() -> int {
     server::UdpServerConfig cfg;
@@ -110,6 +150,9 @@ Run add_server(CLI::App& app) {
     fmt::print("{} {} - {} {}\n", W.teams[0].name.empty() ? "null" : W.teams[0].name, W.teams[0].score,
                W.teams[1].score, W.teams[1].name.empty() ? "null" : W.teams[1].name);
     if (!r->rcg.empty()) fmt::print("rcg: {}\n", r->rcg);
+    if (!args->cycle_timing.empty()) {
+      std::ofstream(args->cycle_timing) << cycle_timing_json(srv.cycle_starts_ns(), sp.simulator_step * std::max(1, sp.slow_down_factor));
+    }
     if (!r->rcl.empty()) fmt::print("rcl: {}\n", r->rcl);
     return 0;
   };

@@ -5,6 +5,7 @@
 
 #include <poll.h>
 
+#include <algorithm>
 #include <asio.hpp>
 #include <chrono>
 #include <cstdio>
@@ -28,6 +29,7 @@ struct UdpServer::Impl {
   std::map<Endpoint, std::unique_ptr<udp::socket>> own;
   Endpoint next_id = 1;
   std::vector<char> buf = std::vector<char>(65536);
+  std::vector<std::int64_t> cycle_starts_ns;
 
   explicit Impl(UdpServerConfig c) : cfg(std::move(c)) {}
 
@@ -150,6 +152,7 @@ UdpPorts UdpServer::ports() const {
 }
 
 const Stadium& UdpServer::stadium() const { return *impl_->st; }
+const std::vector<std::int64_t>& UdpServer::cycle_starts_ns() const { return impl_->cycle_starts_ns; }
 
 Result<LogPaths> UdpServer::run() {
   Impl& I = *impl_;
@@ -157,6 +160,7 @@ Result<LogPaths> UdpServer::run() {
   Stadium& st = *I.st;
   const bool synch = st.world().sp.synch_mode;
   auto next = Clock::now();
+  const auto run_start = next;
   int think_calls = 0;
   while (!st.finished() && !stop_.load()) {
     if (!synch) {
@@ -164,6 +168,8 @@ Result<LogPaths> UdpServer::run() {
       I.drain();
       st.tick();
       I.flush();
+      if (const std::int64_t sim_step = std::max(1, st.world().sp.simulator_step); st.now_ms() % sim_step == 0)
+        I.cycle_starts_ns.push_back(std::chrono::duration_cast<std::chrono::nanoseconds>(Clock::now() - run_start).count());
       next += std::chrono::milliseconds(10);
       const auto now = Clock::now();
       if (next < now - std::chrono::milliseconds(100)) next = now;  // no catch-up bursts

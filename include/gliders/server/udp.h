@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "gliders/core/error.h"
 #include "gliders/server/stadium.h"
@@ -36,6 +37,9 @@ class UdpServer {
   /// Thread- and signal-safe.
   void request_stop() { stop_.store(true); }
   const Stadium& stadium() const;
+  /// Real time: when each simulation step's datagrams went out, in ns since run() started
+  /// (the cycle starts whose jitter `gliders server --cycle-timing` reports).
+  const std::vector<std::int64_t>& cycle_starts_ns() const;
 
   struct Impl;
 
