@@ -100,7 +100,8 @@ void CoachAgent::confirm_types(std::vector<std::string>& out) {
 void CoachAgent::on_tick(std::int64_t now_ms, std::vector<std::string>& out) {
   now_ms_ = now_ms;
   if (finished_ || !connected_ || last_rx_ms_ < 0 || sp_.synch_mode) return;
-  if (see_.time >= sp_.half_time_cycles() * sp_.nr_normal_halfs && now_ms - last_rx_ms_ >= cfg_.end_silence_ms) {
+  // Within 3 cycles of the end: the last see_globals may be lost too.
+  if (see_.time >= sp_.half_time_cycles() * sp_.nr_normal_halfs - 3 && now_ms - last_rx_ms_ >= cfg_.end_silence_ms) {
     ended_silently_ = true;
     finished_ = true;
     out.emplace_back("(bye)");

@@ -11,6 +11,8 @@
 namespace gliders::agent {
 
 namespace {
+// Silence within this many cycles of the regulation end is the end (its last messages lost).
+constexpr int kEndCycles = 3;
 // CPU time of the calling thread: think-time figures that a loaded machine does not inflate.
 std::int64_t thread_cpu_ns() {
   timespec ts{};
@@ -77,11 +79,10 @@ void PlayerAgent::on_datagram(std::string_view text, std::vector<std::string>& o
       else ++stats_.errors;
       if (stats_.first_errors.size() < 10)
         stats_.first_errors.push_back((p->error.warning ? "warning " : "error ") + p->error.text);
-      // A refused connection is final.
-      if (!connected_ && !p->error.warning) {
-        failure_ = p->error.text == "only_init_allowed_on_init_port"
-                       ? "the server's reply to our init was lost (a repeated init was refused: " + p->error.text + ")"
-                       : "the server refused the init: " + p->error.text;
+      // A refused connection is final. A resent init that the server refuses because it has
+      // us already says that its reply is late or lost: wait for it (init_lost_after).
+      if (!connected_ && !p->error.warning && p->error.text != "only_init_allowed_on_init_port") {
+        failure_ = "the server refused the init: " + p->error.text;
         finished_ = true;
       }
       return;
@@ -164,7 +165,11 @@ void PlayerAgent::take_see(const Percept& p, std::vector<std::string>& out) {
 void PlayerAgent::on_tick(std::int64_t now_ms, std::vector<std::string>& out) {
   now_ms_ = now_ms;
   if (finished_ || synch_ || cycle_due_ms_ < 0) return;
-  if (pending_see_ && now_ms - pending_see_ms_ >= cfg_.see_wait_ms) {
+  const std::int64_t step = std::max(1, wm_.sp().simulator_step);
+  // A see that came first waits at least see_wait_ms, and up to the decision deadline of the
+  // cycle it belongs to, for its sense_body.
+  if (pending_see_ && now_ms - pending_see_ms_ >= cfg_.see_wait_ms &&
+      now_ms - cycle_due_ms_ >= step + cfg_.rt_deadline_ms) {
     // Its sense_body is lost (or very late): the see starts the cycle.
     Percept see = std::move(*pending_see_);
     pending_see_.reset();
@@ -172,7 +177,7 @@ void PlayerAgent::on_tick(std::int64_t now_ms, std::vector<std::string>& out) {
   }
   const ServerParams& sp = wm_.sp();
   // Regulation time over and the server silent: its time_over was lost.
-  if (wm_.last_sense_body_cycle() >= sp.half_time_cycles() * sp.nr_normal_halfs &&
+  if (wm_.last_sense_body_cycle() >= sp.half_time_cycles() * sp.nr_normal_halfs - kEndCycles &&
       now_ms - last_rx_ms_ >= cfg_.end_silence_ms) {
     ended_silently_ = true;
     finished_ = true;
@@ -180,7 +185,6 @@ void PlayerAgent::on_tick(std::int64_t now_ms, std::vector<std::string>& out) {
     return;
   }
   if (!cycle_decided() && now_ms - cycle_due_ms_ >= cfg_.rt_deadline_ms) decide(out, false);
-  const std::int64_t step = std::max(1, sp.simulator_step);
   if (wm_.game_mode().is_play_on() && now_ms - cycle_due_ms_ >= step + cfg_.rt_late_ms &&
       predicted_in_row_ < cfg_.rt_max_predicted) {
     // No message of the next cycle yet: act on the prediction, as the server will not wait.

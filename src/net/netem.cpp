@@ -38,6 +38,7 @@ struct ClientLink {
   std::array<char, 65536> buf{};
   udp::endpoint from;
   std::int64_t seen_up = 0, seen_down = 0;
+  bool followed = false;
 };
 }  // namespace
 
@@ -162,8 +163,10 @@ struct Netem::Impl {
     c.upstream->async_receive_from(asio::buffer(c.buf), c.from, [this, &c](const asio::error_code& ec, std::size_t n) {
       if (ec == asio::error::operation_aborted) return;
       if (!ec) {
-        // Follow the server's per-client port (and a restarted server's new one).
-        if (c.from != c.upstream_to) {
+        // Follow the server's per-client port, as a client does: the first reply's source.
+        // (Later replies from the shared port, e.g. errors, must not move it back.)
+        if (!c.followed) {
+          c.followed = true;
           c.upstream_to = c.from;
           std::lock_guard<std::mutex> lock(stats_mutex);
           ++st.followed;

@@ -123,7 +123,9 @@ TEST(PlayerFaults, ASeeWithoutItsSenseBodyStartsTheCycle) {
   EXPECT_EQ(p.agent.world().cycle(), 1);  // it waits a little for its sense_body
   p.agent.on_tick(1125, p.out);
   EXPECT_EQ(p.agent.world().cycle(), 1);
-  p.agent.on_tick(1131, p.out);  // which is lost: the see starts cycle 2
+  p.agent.on_tick(1131, p.out);
+  EXPECT_EQ(p.agent.world().cycle(), 1);  // until the deadline of cycle 2 (due at 1100, + 40 ms)
+  p.agent.on_tick(1141, p.out);  // its sense_body is lost: the see starts cycle 2
   EXPECT_EQ(p.agent.world().cycle(), 2);
   EXPECT_EQ(p.agent.faults().see_started, 1);
   EXPECT_EQ(p.thinks, 2);  // acted at the see
@@ -201,16 +203,21 @@ TEST(PlayerFaults, ALostInitReplyEndsInsteadOfPlayingBlind) {
   EXPECT_TRUE(a.finished());
   EXPECT_NE(a.failure().find("reply to our init was lost"), std::string::npos) << a.failure();
   EXPECT_EQ(n, 0);
+  // The refusal of a resent init: the server has us, its reply is late. Wait for it.
   PlayerAgent b(cfg, std::make_unique<TurnBrain>(&n));
-  b.on_datagram("(error only_init_allowed_on_init_port)", out);  // our repeated init
-  EXPECT_NE(b.failure().find("reply to our init was lost"), std::string::npos) << b.failure();
+  b.on_datagram("(error only_init_allowed_on_init_port)", out);
+  EXPECT_FALSE(b.finished());
+  out.clear();
+  b.on_datagram("(init r 7 before_kick_off)", out);
+  EXPECT_TRUE(b.connected());
+  EXPECT_EQ(b.world().self().unum, 7);
 }
 
 TEST(PlayerFaults, EndsAfterTheRegulationTimeWhenTheServerFallsSilent) {
   Playing p;
   const int end = p.agent.world().sp().half_time_cycles() * p.agent.world().sp().nr_normal_halfs;
   p.agent.on_tick(2000, p.out);
-  p.agent.on_datagram(sense(end - 1), p.out);
+  p.agent.on_datagram(sense(end - 4), p.out);
   p.agent.on_tick(3500, p.out);  // silent, but the game is not over: go on (predicting)
   EXPECT_FALSE(p.agent.finished());
   p.agent.on_tick(4000, p.out);

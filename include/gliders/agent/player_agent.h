@@ -7,8 +7,8 @@
 //  - real-time mode: as soon as the cycle's sense_body and, when one is due this cycle, its see
 //    have arrived (with synch_see the see comes right after the sense_body); on_tick() sends
 //    anyway once `rt_deadline_ms` have passed since the sense_body. Under network faults it
-//    still acts once per cycle: a see without its sense_body starts the cycle from the see
-//    (the model predicts up to it), and when no message of the next cycle has come
+//    still acts once per cycle: a see without its sense_body (none by the cycle's deadline)
+//    starts the cycle from the see (the model predicts up to it), and when no message of the next cycle has come
 //    `rt_late_ms` after the cycle was due, the model predicts that cycle and the agent acts on
 //    the prediction (in play_on, at most `rt_max_predicted` cycles in a row).
 // It finishes after time_over (saying bye), after a fatal init error (failure() says why),
@@ -37,7 +37,9 @@ struct PlayerConfig {
   int rt_deadline_ms = 40;     ///< real-time: decide at the latest this long after sense_body
   bool default_say = true;     ///< say the ball / own position when the brain says nothing
   int rt_late_ms = 45;         ///< real-time: predict a cycle this long after it was due
-  int see_wait_ms = 20;        ///< real-time: a see ahead of its sense_body waits this long for it
+  /// real-time: a see ahead of its sense_body waits at least this long for it, and until the
+  /// cycle's decision deadline (rt_deadline_ms after the cycle was due)
+  int see_wait_ms = 20;
   int rt_max_predicted = 5;    ///< real-time: predicted cycles in a row at most
   int end_silence_ms = 1000;   ///< after the regulation time: silence that ends the game
   int init_lost_after = 30;    ///< datagrams without an init reply: the reply was lost

@@ -20,7 +20,7 @@ struct UdpRunnerOptions {
   /// While nothing came back the init is sent again, first after init_retry_ms, then after
   /// twice the previous wait (at most init_retry_max_ms), init_attempts times in all and never
   /// after silence_timeout_ms: a lost init costs a retry, a missing server a bounded wait.
-  int init_retry_ms = 250;
+  int init_retry_ms = 500;
   int init_retry_max_ms = 2000;
   int init_attempts = 8;
 };

@@ -6,8 +6,8 @@
 //
 // Each client (source address on a listen port) gets its own upstream socket, so the server
 // sees one address per client. The server answers from a per-client port of its own
-// (rcssserver opens a socket per client): the proxy follows it, sending the client's later
-// datagrams to the address the last reply came from. Replies reach the client from the listen
+// (rcssserver opens a socket per client): the proxy follows it as a client does, sending the
+// client's later datagrams to the address the first reply came from. Replies reach the client from the listen
 // port the client wrote to.
 #include <atomic>
 #include <chrono>
@@ -59,7 +59,7 @@ struct DirectionStats {
 struct NetemStats {
   DirectionStats up, down;
   int clients = 0;
-  std::int64_t followed = 0;  ///< times a client's upstream address moved to a reply's source
+  std::int64_t followed = 0;  ///< clients whose upstream address moved to their first reply's source
 };
 
 /// The delay drawn for one datagram under `f` (>= 0), from `uniform01` in [0, 1).
