@@ -130,6 +130,15 @@ void CoachAgent::on_datagram(std::string_view text, std::vector<std::string>& ou
     }
     case PerceptKind::SeeGlobal: {
       if (see_.time > 0 && p->global.time > see_.time + 1) missed_see_ += p->global.time - see_.time - 1;
+      // After the regulation end a standing clock with play believed on: time_over was lost.
+      stood_ = p->global.time == see_.time ? stood_ + 1 : 0;
+      if (!sp_.synch_mode && p->global.time >= sp_.half_time_cycles() * sp_.nr_normal_halfs && stood_ >= 10 &&
+          (play_mode_ == "play_on" || play_mode_ == "time_over")) {
+        ended_silently_ = true;
+        finished_ = true;
+        out.emplace_back("(bye)");
+        return;
+      }
       see_ = std::move(p->global);
       confirm_types(out);
       for (const auto& pl : see_.players)

@@ -121,6 +121,20 @@ void PlayerAgent::on_datagram(std::string_view text, std::vector<std::string>& o
           pending_see_ = std::move(see);
         }
       }
+      {
+        // The clock stands after the regulation end, and no stoppage is known: time_over (its
+        // message lost) while the server waits game_over_wait before it closes. Before an
+        // extra time the referee says before_kick_off.
+        const ServerParams& sp = wm_.sp();
+        const PlayModeType m = wm_.game_mode().type;
+        if (!synch_ && wm_.cycle() >= sp.half_time_cycles() * sp.nr_normal_halfs && wm_.time().stopped >= 10 &&
+            (m == PlayModeType::PlayOn || m == PlayModeType::TimeOver)) {
+          ended_silently_ = true;
+          finished_ = true;
+          out.emplace_back("(bye)");
+          return;
+        }
+      }
       if (!synch_ && !cycle_decided() && !see_due_this_cycle()) decide(out, false);
       return;
     }

@@ -262,6 +262,21 @@ TEST(PlayerFaults, ASecondHalfKickOffWaitsWhileTheClockStands) {
   EXPECT_EQ(p.agent.world().game_mode().type, PlayModeType::PlayOn);
 }
 
+TEST(PlayerFaults, EndsWhenTheClockStandsAfterTheRegulationTime) {
+  Playing p;
+  const int end = p.agent.world().sp().half_time_cycles() * p.agent.world().sp().nr_normal_halfs;
+  for (int i = 0; i < 10; ++i) p.agent.on_datagram(sense(end), p.out);  // time_over lost
+  EXPECT_FALSE(p.agent.finished());
+  p.agent.on_datagram(sense(end), p.out);
+  EXPECT_TRUE(p.agent.finished());
+  EXPECT_TRUE(p.agent.ended_without_time_over());
+  // Before an extra time the referee says before_kick_off: the clock stands, the game goes on.
+  Playing q;
+  q.agent.on_datagram("(hear " + std::to_string(end) + " referee before_kick_off)", q.out);
+  for (int i = 0; i < 30; ++i) q.agent.on_datagram(sense(end), q.out);
+  EXPECT_FALSE(q.agent.finished());
+}
+
 TEST(CoachFaults, CountsMissedSeeGlobalsAndEndsAfterASilentEnd) {
   CoachConfig cfg;
   cfg.assign_types = false;

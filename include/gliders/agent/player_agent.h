@@ -12,8 +12,9 @@
 //    `rt_late_ms` after the cycle was due, the model predicts that cycle and the agent acts on
 //    the prediction (in play_on, at most `rt_max_predicted` cycles in a row).
 // It finishes after time_over (saying bye), after a fatal init error (failure() says why),
-// after (bye), or when the regulation time is over and the server has been silent for
-// `end_silence_ms` (time_over lost).
+// after (bye), or when time_over was evidently lost: within 3 cycles of the regulation end the
+// server has been silent for `end_silence_ms`, or after it the clock stood for 10 sense_bodys
+// with play believed on.
 // Faults are counted in FaultStats (also the world model's lost_commands()).
 #include <cstdint>
 #include <functional>
