@@ -1,0 +1,319 @@
+// Real-time games through the fault-injecting proxy (`gliders netem`), issue 17: our server in
+// real time on a free port block; team LOSSY (11 players and the coach) talks to it through
+// the proxy, team DIRECT directly. Every process is started, waited for (bounded) and stopped
+// by PID.
+//  - LossyGamesKeepTheirKicks: three 600-cycle games at once, the proxy at p = 0, 0.1 and 0.2
+//    in both directions with 20 +- 10 ms of delay; at p = 0.2 LOSSY makes >= 70% of its kicks
+//    at p = 0; no client crashes or hangs, each exits within 5 s of its server's end.
+//  - AStoppedAndRestartedServerEndsEveryClient: the proxy stops the server mid-game and starts
+//    it again a second later: every client of both teams exits (code 3, "server went silent")
+//    within its 5 s timeout, none reconnects, nothing is left running.
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "e2e_support.h"
+#include "gliders/log/rcg.h"
+
+namespace fs = std::filesystem;
+using Clock = std::chrono::steady_clock;
+
+namespace {
+
+struct TempDir {
+  fs::path path;
+  explicit TempDir(const std::string& tag) {
+    path = fs::temp_directory_path() / ("gliders-netem-" + tag + "-" + std::to_string(getpid()));
+    fs::remove_all(path);
+    fs::create_directories(path);
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+};
+
+std::vector<std::string> server_args(int port, const fs::path& logs, int half_time) {
+  return {GLIDERS_BIN, "server", "--seed", "5", "--quiet",
+          "server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(port + 1),
+          "server::olcoach_port=" + std::to_string(port + 2), "server::auto_mode=true",
+          "server::kick_off_wait=20", "server::connect_wait=300",
+          "server::half_time=" + std::to_string(half_time), "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false",
+          "server::game_log_dir=" + logs.string(), "server::text_log_dir=" + logs.string(),
+          "server::game_log_dated=false", "server::text_log_dated=false", "server::text_logging=false"};
+}
+
+std::vector<std::string> netem_args(int listen, int server_port, double loss, const fs::path& dir) {
+  return {GLIDERS_BIN, "netem", "--listen", std::to_string(listen), "--server-port", std::to_string(server_port),
+          "--loss", std::to_string(loss), "--delay", "20", "--jitter", "10", "--seed", "11",
+          "--spare-first", "3", "--duration", "150", "--stats", (dir / "netem.json").string()};
+}
+
+/// A client process and when it ended.
+struct Client {
+  std::string label;
+  pid_t pid = -1;
+  int status = -1;
+  double ended_s = -1;  ///< seconds since the test's clock start
+};
+
+/// One team: the goalie first (so it gets number 1), the field players, then the coach.
+void start_team(std::vector<Client>& out, const std::string& team, int port, const fs::path& log) {
+  const std::string p = std::to_string(port);
+  out.push_back({team + " goalie", e2e::start({GLIDERS_BIN, "player", "--team", team, "--port", p, "--policy", "gliders", "--goalie"}, log)});
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  for (int i = 2; i <= 11; ++i) {
+    out.push_back({team + " player " + std::to_string(i),
+                   e2e::start({GLIDERS_BIN, "player", "--team", team, "--port", p, "--policy", "gliders"}, log)});
+    std::this_thread::sleep_for(std::chrono::milliseconds(30));
+  }
+  out.push_back({team + " coach", e2e::start({GLIDERS_BIN, "coach", "--team", team, "--port", std::to_string(port + 2)}, log)});
+}
+
+/// Reaps every client that has ended, noting when.
+bool reap_clients(std::vector<Client>& clients, Clock::time_point t0) {
+  bool all = true;
+  for (Client& c : clients) {
+    if (c.pid < 0) continue;
+    int st = 0;
+    if (::waitpid(c.pid, &st, WNOHANG) == c.pid) {
+      c.status = st;
+      c.ended_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      c.pid = -1;
+    } else {
+      all = false;
+    }
+  }
+  return all;
+}
+
+// GLIDERS_HELIOS_START names another copy (e.g. one whose library links are real links).
+const fs::path kHeliosStart = std::getenv("GLIDERS_HELIOS_START") ? fs::path(std::getenv("GLIDERS_HELIOS_START"))
+                                                                  : fs::path(GLIDERS_REFERENCE) / "helios-base" / "start.sh";
+
+/// Live processes of session `sid` (helios-base's start.sh backgrounds its players).
+int session_size(pid_t sid) {
+  int n = 0;
+  for (const auto& e : fs::directory_iterator("/proc")) {
+    const std::string name = e.path().filename().string();
+    if (name.find_first_not_of("0123456789") != std::string::npos) continue;
+    const std::string stat = e2e::read_text(e.path() / "stat");
+    const auto close = stat.rfind(')');
+    if (close == std::string::npos) continue;
+    char state = 0;
+    int ppid = 0, pgrp = 0, session = 0;
+    if (std::sscanf(stat.c_str() + close + 1, " %c %d %d %d", &state, &ppid, &pgrp, &session) == 4 && session == sid &&
+        state != 'Z')
+      ++n;
+  }
+  return n;
+}
+
+/// One real-time game with LOSSY behind the proxy at loss p (helios-base as LOSSY with `helios`).
+struct Game {
+  double loss = 0;
+  bool helios = false;
+  pid_t helios_sid = -1;
+  double helios_gone_s = -1;  ///< when helios-base's last process ended
+  TempDir tmp;
+  int server_port = 0, proxy_port = 0;
+  pid_t server = -1, netem = -1;
+  int server_status = -1;
+  double server_end_s = -1;
+  std::vector<Client> clients;
+
+  Game(double p, int ports_from, bool with_helios = false)
+      : loss(p), helios(with_helios), tmp("game" + std::to_string(static_cast<int>(p * 100)) + (with_helios ? "h" : "")) {
+    server_port = e2e::free_ports(ports_from, 3, false);
+    proxy_port = e2e::free_ports(server_port + 3, 3, false);
+  }
+  ~Game() {
+    for (Client& c : clients)
+      if (c.pid > 0) e2e::stop(c.pid);
+    if (server > 0) e2e::stop(server);
+    if (netem > 0) e2e::stop(netem);
+    if (helios_sid > 0) {
+      ::kill(-helios_sid, SIGKILL);
+      ::waitpid(helios_sid, nullptr, WNOHANG);
+    }
+  }
+  void start(int half_time) {
+    fs::create_directories(tmp.path / "logs");
+    server = e2e::start(server_args(server_port, tmp.path / "logs", half_time), tmp.path / "server.out");
+    netem = e2e::start(netem_args(proxy_port, server_port, loss, tmp.path), tmp.path / "netem.out");
+    std::this_thread::sleep_for(std::chrono::milliseconds(300));
+    if (helios)
+      helios_sid = e2e::start({"/bin/sh", kHeliosStart.string(), "-h", "127.0.0.1", "-p", std::to_string(proxy_port), "-t",
+                               "LOSSY", "-P", std::to_string(proxy_port + 2)},
+                              tmp.path / "lossy.out", true);
+    else
+      start_team(clients, "LOSSY", proxy_port, tmp.path / "lossy.out");
+    std::this_thread::sleep_for(std::chrono::milliseconds(helios ? 2500 : 0));
+    start_team(clients, "DIRECT", server_port, tmp.path / "direct.out");
+  }
+  /// Kicks per team from the counters of the last show.
+  std::pair<int, int> kicks() const {
+    for (const auto& e : fs::directory_iterator(tmp.path / "logs")) {
+      if (e.path().extension() != ".rcg") continue;
+      auto g = gliders::log::read_rcg(e.path().string());
+      if (!g || g->frames.empty()) continue;
+      int l = 0, r = 0;
+      for (const auto& pl : g->frames.back().players) (pl.side == 'l' ? l : r) += pl.counters.kick;
+      return {l, r};
+    }
+    return {-1, -1};
+  }
+};
+
+
+/// The three games at p = 0, 0.1, 0.2 at once, waited for (bounded); clients reaped as they end.
+std::vector<std::unique_ptr<Game>> play_three(bool helios, Clock::time_point t0) {
+  const int base = (helios ? 29000 : 26000) + static_cast<int>(getpid() % 200) * 4;
+  std::vector<std::unique_ptr<Game>> games;
+  for (double p : {0.0, 0.1, 0.2}) {
+    games.push_back(std::make_unique<Game>(p, base + static_cast<int>(games.size()) * 1000, helios));
+    EXPECT_GT(games.back()->server_port, 0);
+    EXPECT_GT(games.back()->proxy_port, 0);
+  }
+  for (auto& g : games) g->start(30);
+  // 600 cycles of 100 ms each, plus the connection and kick-off waits: well within 150 s.
+  const auto limit = t0 + std::chrono::seconds(150);
+  for (;;) {
+    bool running = false;
+    for (auto& g : games) {
+      if (g->server < 0) continue;
+      int st = 0;
+      if (::waitpid(g->server, &st, WNOHANG) == g->server) {
+        g->server = -1;
+        g->server_status = st;
+        g->server_end_s = std::chrono::duration<double>(Clock::now() - t0).count();
+      } else {
+        running = true;
+      }
+      reap_clients(g->clients, t0);
+    }
+    if (!running || Clock::now() > limit) break;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  // Every client within 5 s of its server's end (then 2 s of grace before the verdict).
+  const auto grace = Clock::now() + std::chrono::seconds(7);
+  for (bool all = false; !all && Clock::now() < grace; std::this_thread::sleep_for(std::chrono::milliseconds(20))) {
+    all = true;
+    for (auto& g : games) {
+      all = reap_clients(g->clients, t0) && all;
+      if (g->helios_sid > 0 && g->helios_gone_s < 0) {
+        int st = 0;
+        ::waitpid(g->helios_sid, &st, WNOHANG);
+        if (session_size(g->helios_sid) == 0) g->helios_gone_s = std::chrono::duration<double>(Clock::now() - t0).count();
+        else all = false;
+      }
+    }
+  }
+  for (auto& g : games) {
+    if (g->netem <= 0) continue;
+    kill(g->netem, SIGTERM);
+    e2e::wait_bounded(g->netem, std::chrono::seconds(10));
+    g->netem = -1;
+  }
+  return games;
+}
+}  // namespace
+
+TEST(NetemGames, LossyGamesKeepTheirKicks) {
+  const auto t0 = Clock::now();
+  auto games = play_three(false, t0);
+  std::vector<std::pair<int, int>> kicks;
+  for (auto& g : games) {
+    SCOPED_TRACE("p = " + std::to_string(g->loss));
+    ASSERT_TRUE(g->server_end_s > 0) << "the server did not end in time\n" << e2e::read_text(g->tmp.path / "server.out");
+    EXPECT_TRUE(WIFEXITED(g->server_status) && WEXITSTATUS(g->server_status) == 0) << e2e::read_text(g->tmp.path / "server.out");
+    for (const Client& c : g->clients) {
+      ASSERT_GE(c.ended_s, 0) << c.label << " still running 7 s after the server ended\n"
+                              << e2e::read_text(g->tmp.path / "lossy.out");
+      EXPECT_LE(c.ended_s - g->server_end_s, 5.0) << c.label;
+      EXPECT_TRUE(WIFEXITED(c.status)) << c.label << " was killed by signal " << WTERMSIG(c.status);
+      EXPECT_EQ(WEXITSTATUS(c.status), 0) << c.label << "\n" << e2e::read_text(g->tmp.path / "lossy.out");
+    }
+    kicks.push_back(g->kicks());
+    std::printf("netem game p=%.1f: LOSSY kicks %d, DIRECT kicks %d, proxy %s", g->loss, kicks.back().first,
+                kicks.back().second, e2e::read_text(g->tmp.path / "netem.json").c_str());
+  }
+  ASSERT_EQ(kicks.size(), 3u);
+  ASSERT_GT(kicks[0].first, 0);
+  EXPECT_GE(kicks[2].first, 0.7 * kicks[0].first) << "LOSSY kicks at p = 0.2 against p = 0";
+  EXPECT_GT(kicks[1].first, 0);
+}
+
+// A measurement for docs/benchmarks.md, not part of CI: helios-base as LOSSY under the same
+// harness (GLIDERS_NETEM_REFERENCE=1; skipped where ../shared/reference is absent).
+TEST(NetemGames, HeliosBaseUnderTheSameHarness) {
+  if (!fs::exists(kHeliosStart)) GTEST_SKIP() << "no reference helios-base at " << kHeliosStart;
+  const char* on = std::getenv("GLIDERS_NETEM_REFERENCE");
+  if (!on || std::string(on) != "1") GTEST_SKIP() << "a measurement: set GLIDERS_NETEM_REFERENCE=1 to run it";
+  const auto t0 = Clock::now();
+  auto games = play_three(true, t0);
+  for (auto& g : games) {
+    ASSERT_TRUE(g->server_end_s > 0) << "the server did not end in time\n" << e2e::read_text(g->tmp.path / "server.out");
+    const auto k = g->kicks();
+    EXPECT_GT(g->server_port, 0);
+    EXPECT_GE(k.first, 0);
+    EXPECT_NE(e2e::read_text(g->tmp.path / "netem.json").find("\"clients\":12"), std::string::npos)
+        << "helios-base did not connect through the proxy\n" << e2e::read_text(g->tmp.path / "lossy.out");
+    std::printf("helios-base netem game p=%.1f: LOSSY kicks %d, DIRECT kicks %d, helios-base gone %.1f s after the "
+                "server (-1: not within 7 s), proxy %s",
+                g->loss, k.first, k.second, g->helios_gone_s < 0 ? -1.0 : g->helios_gone_s - g->server_end_s,
+                e2e::read_text(g->tmp.path / "netem.json").c_str());
+  }
+}
+
+TEST(NetemGames, AStoppedAndRestartedServerEndsEveryClient) {
+  TempDir tmp("stop");
+  const int base = 27000 + static_cast<int>(getpid() % 200) * 20;
+  const int server_port = e2e::free_ports(base, 3, false);
+  const int proxy_port = e2e::free_ports(server_port + 3, 3, false);
+  ASSERT_GT(server_port, 0);
+  ASSERT_GT(proxy_port, 0);
+  fs::create_directories(tmp.path / "logs");
+  // The proxy runs the server: it stops it after 12 s (mid-game) and starts it again 1 s later.
+  std::vector<std::string> netem = netem_args(proxy_port, server_port, 0.1, tmp.path);
+  for (const char* a : {"--stop-server-at", "12", "--restart-server-after", "1", "--server-out"}) netem.emplace_back(a);
+  netem.push_back((tmp.path / "server.out").string());
+  netem.emplace_back("--");
+  for (const auto& a : server_args(server_port, tmp.path / "logs", 30)) netem.push_back(a);
+  const auto t0 = Clock::now();
+  pid_t harness = e2e::start(netem, tmp.path / "netem.out", true);
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  std::vector<Client> clients;
+  start_team(clients, "LOSSY", proxy_port, tmp.path / "clients.out");
+  start_team(clients, "DIRECT", server_port, tmp.path / "clients.out");
+  // Stopped at 12 s; 5 s of silence later every client must be gone (bound: 12 + 5 + 3).
+  const auto limit = t0 + std::chrono::seconds(20);
+  while (!reap_clients(clients, t0) && Clock::now() < limit) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  const std::string out = e2e::read_text(tmp.path / "clients.out");
+  for (Client& c : clients) {
+    EXPECT_GE(c.ended_s, 0) << c.label << " did not exit\n" << out;
+    if (c.ended_s < 0) {
+      e2e::stop(c.pid);
+      continue;
+    }
+    EXPECT_GE(c.ended_s, 12.0) << c.label << " ended before the server stopped\n" << out;
+    EXPECT_TRUE(WIFEXITED(c.status)) << c.label << " was killed by signal " << WTERMSIG(c.status);
+    EXPECT_EQ(WEXITSTATUS(c.status), 3) << c.label << "\n" << out;
+  }
+  EXPECT_NE(out.find("has been silent for 5 s (stopped or restarted); exiting"), std::string::npos) << out;
+  // The server was started again (and nobody reconnected to it: every client exited above).
+  EXPECT_NE(e2e::read_text(tmp.path / "netem.out").find("restarted the server"), std::string::npos)
+      << e2e::read_text(tmp.path / "netem.out");
+  kill(harness, SIGTERM);
+  e2e::wait_bounded(harness, std::chrono::seconds(10));
+  EXPECT_TRUE(e2e::processes_with(tmp.path.string()).empty()) << "processes of the test still running";
+}
