@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
       gliders::app::add_stats,
       gliders::app::add_formation,
       gliders::app::add_fidelity,
+      gliders::app::add_netem,
   };
   std::vector<std::pair<CLI::App*, gliders::app::Run>> runs;
   for (Adder add : adders) {

@@ -50,6 +50,9 @@ class UdpServer {
   const Stadium& stadium() const;
   /// Show messages the WebSocket port dropped for browsers that read too slowly.
   std::uint64_t ws_dropped_shows() const;
+  /// Real time: when each simulation step's datagrams went out, in ns since run() started
+  /// (the cycle starts whose jitter `gliders server --cycle-timing` reports).
+  const std::vector<std::int64_t>& cycle_starts_ns() const;
 
   struct Impl;
 
