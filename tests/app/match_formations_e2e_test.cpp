@@ -20,18 +20,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("gliders-match-formations-" + std::to_string(getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using e2e::TempDir;
 
 struct Outcome {
   int status = -1;
@@ -103,7 +92,7 @@ std::vector<std::string> match_args(const fs::path& out, std::vector<std::string
 }
 
 TEST(MatchFormations, AMovedFormationMovesTheTeam) {
-  TempDir tmp;
+  TempDir tmp("match-formations");
   shifted_copy(tmp.path / "same", 0.0);
   shifted_copy(tmp.path / "forward", 8.0);
   const Outcome same = gliders(match_args(tmp.path / "a", {"--formations", (tmp.path / "same").string()}), tmp.path / "a.out");
@@ -126,7 +115,7 @@ TEST(MatchFormations, AMovedFormationMovesTheTeam) {
 }
 
 TEST(MatchFormations, MissingOrBadDirectoryIsAClearError) {
-  TempDir tmp;
+  TempDir tmp("match-formations");
   const Outcome missing = gliders(match_args(tmp.path / "m", {"--formations", (tmp.path / "nowhere").string()}), tmp.path / "m.out");
   EXPECT_EQ(missing.status, 2);
   EXPECT_NE(missing.out.find("formation directory not found"), std::string::npos) << missing.out;
@@ -150,7 +139,7 @@ TEST(MatchFormations, MissingOrBadDirectoryIsAClearError) {
 }
 
 TEST(MatchFormations, ATournamentPlaysTeamAWithItsFormationsOnBothSides) {
-  TempDir tmp;
+  TempDir tmp("match-formations");
   shifted_copy(tmp.path / "edited", 3.0);
   std::vector<std::string> args = {"tournament", "--left", "base", "--right", "base", "--games", "2", "--jobs", "1",
                                    "--out", (tmp.path / "t").string(), "--formations", (tmp.path / "edited").string()};

@@ -29,18 +29,7 @@ using Clock = std::chrono::steady_clock;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& tag) {
-    path = fs::temp_directory_path() / ("gliders-netem-" + tag + "-" + std::to_string(getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using e2e::TempDir;
 
 std::vector<std::string> server_args(int port, const fs::path& logs, int half_time) {
   return {GLIDERS_BIN, "server", "--seed", "5", "--quiet",
@@ -132,7 +121,7 @@ struct Game {
   std::vector<Client> clients;
 
   Game(double p, int ports_from, bool with_helios = false)
-      : loss(p), helios(with_helios), tmp("game" + std::to_string(static_cast<int>(p * 100)) + (with_helios ? "h" : "")) {
+      : loss(p), helios(with_helios), tmp("netem-game" + std::to_string(static_cast<int>(p * 100)) + (with_helios ? "h" : "")) {
     server_port = e2e::free_ports(ports_from, 3, false);
     proxy_port = e2e::free_ports(server_port + 3, 3, false);
   }
@@ -280,7 +269,7 @@ TEST(NetemGames, HeliosBaseUnderTheSameHarness) {
 }
 
 TEST(NetemGames, AStoppedAndRestartedServerEndsEveryClient) {
-  TempDir tmp("stop");
+  TempDir tmp("netem-stop");
   const int base = 27000 + static_cast<int>(getpid() % 200) * 20;
   const int server_port = e2e::free_ports(base, 3, false);
   const int proxy_port = e2e::free_ports(server_port + 3, 3, false);

@@ -19,18 +19,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    path = fs::temp_directory_path() / ("gliders-player-debug-" + std::to_string(getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using e2e::TempDir;
 
 // Processes of the test, stopped (SIGTERM, then SIGKILL) even when an assertion returns early.
 struct Processes {
@@ -72,7 +61,7 @@ class PlayerDebugStream : public ::testing::Test {
     return pid;
   }
 
-  TempDir tmp;
+  TempDir tmp("player-debug");
   int port = 0;
   const fs::path logs = tmp.path / "logs", debug = tmp.path / "debug";
   Processes procs;

@@ -34,18 +34,7 @@ namespace {
 constexpr int kHalfTime = 30;              // seconds of 10 cycles: 300 cycles a half
 constexpr int kCycles = kHalfTime * 20;    // the whole game
 
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& tag) {
-    path = fs::temp_directory_path() / ("gliders-" + tag + "-" + std::to_string(getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-};
+using e2e::TempDir;
 
 // What the proxy saw of one team: its 11 players' and its coach's inits and every error reply.
 struct TeamView {

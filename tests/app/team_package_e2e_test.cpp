@@ -25,21 +25,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-struct TempDir {
-  fs::path path;
-  explicit TempDir(const std::string& tag) {
-    path = fs::temp_directory_path() / ("gliders-" + tag + "-" + std::to_string(getpid()));
-    fs::remove_all(path);
-    fs::create_directories(path);
-  }
-  ~TempDir() {
-    std::error_code ec;
-    // The read-only copies must be writable again to be removed (by a non-root user).
-    for (const auto& e : fs::recursive_directory_iterator(path, ec))
-      if (e.is_directory(ec)) fs::permissions(e.path(), fs::perms::owner_all, fs::perm_options::add, ec);
-    fs::remove_all(path, ec);
-  }
-};
+using e2e::TempDir;
 
 // A package as it is handed to a competition: the two scripts and the binary, all read-only.
 fs::path make_package(const fs::path& parent, const std::string& name) {

@@ -145,4 +145,18 @@ std::string read_text(const fs::path& p) {
   return ss.str();
 }
 
+TempDir::TempDir(const std::string& tag) {
+  path = std::filesystem::temp_directory_path() / ("gliders-" + tag + "-" + std::to_string(getpid()));
+  std::filesystem::remove_all(path);
+  std::filesystem::create_directories(path);
+}
+
+TempDir::~TempDir() {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  for (const auto& e : fs::recursive_directory_iterator(path, ec))
+    if (e.is_directory(ec)) fs::permissions(e.path(), fs::perms::owner_all, fs::perm_options::add, ec);
+  fs::remove_all(path, ec);
+}
+
 }  // namespace e2e

@@ -32,4 +32,14 @@ int free_ports(int from, int count, bool tcp);
 
 std::string read_text(const std::filesystem::path& p);
 
+/// A fresh directory $TMPDIR/gliders-TAG-PID, removed with everything below it at the end (made
+/// writable again first: tests make read-only copies in it).
+struct TempDir {
+  std::filesystem::path path;
+  explicit TempDir(const std::string& tag);
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+};
+
 }  // namespace e2e
