@@ -61,7 +61,7 @@ class PlayerDebugStream : public ::testing::Test {
     return pid;
   }
 
-  TempDir tmp("player-debug");
+  TempDir tmp{"player-debug"};
   int port = 0;
   const fs::path logs = tmp.path / "logs", debug = tmp.path / "debug";
   Processes procs;
