@@ -67,18 +67,23 @@ std::string rcg_of(const std::string& out) {
   return std::regex_search(out, m, std::regex("rcg: (\\S+)")) ? m[1].str() : std::string();
 }
 
-// Mean x of the left team's field players over the play-on shows.
+// Mean x of the left team's field players relative to the ball over the play-on shows: a
+// formation is a function of the ball, so its shift shows there whatever way the game went
+// (the team's plain mean x follows where the ball happened to be in a short game).
 double mean_left_x(const std::string& rcg) {
   auto g = gliders::log::read_rcg(rcg);
   EXPECT_TRUE(g.has_value()) << rcg;
   if (!g) return 0;
+  const int play_on = gliders::log::playmode_id("play_on");
   double sum = 0;
   int n = 0;
-  for (const auto& f : g->frames)
+  for (const auto& f : g->frames) {
+    if (f.playmode != play_on) continue;
     for (int u = 2; u <= 11; ++u) {
-      sum += f.player('l', u).x;
+      sum += f.player('l', u).x - f.ball.x;
       ++n;
     }
+  }
   return n ? sum / n : 0;
 }
 
@@ -105,7 +110,8 @@ TEST(MatchFormations, AMovedFormationMovesTheTeam) {
   ASSERT_FALSE(rcg_same.empty());
   ASSERT_FALSE(rcg_fwd.empty());
   const double x_same = mean_left_x(rcg_same), x_fwd = mean_left_x(rcg_fwd);
-  EXPECT_GT(x_fwd, x_same + 2.0) << "left players' mean x: " << x_same << " vs " << x_fwd << " with the formation 8 m forward";
+  EXPECT_GT(x_fwd, x_same + 3.0) << "left players' mean x from the ball: " << x_same << " vs " << x_fwd
+                                 << " with the formation 8 m forward";
   // The log names the directory each side played with.
   const auto source = fs::path(rcg_fwd).parent_path() / (fs::path(rcg_fwd).stem().string() + ".formations.json");
   ASSERT_TRUE(fs::exists(source)) << source;
