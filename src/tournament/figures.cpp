@@ -92,7 +92,8 @@ SliceCurves slice_curves(const std::vector<GameRecord>& games) {
   c.stamina_a.assign(log::kSlices, 0);
   c.stamina_b.assign(log::kSlices, 0);
   c.possession_a.assign(log::kSlices, 0);
-  for (const auto& [idx, j] : all) {
+  for (const auto& game : all) {
+    const auto& j = game.second;  // a named reference: clang 14 cannot capture a structured binding
     for (int k = 0; k < log::kSlices; ++k) {
       const auto u = static_cast<std::size_t>(k);
       auto at = [&](const char* team, const char* key) {

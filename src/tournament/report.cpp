@@ -4,6 +4,7 @@
 #include <sqlite3.h>
 
 #include <algorithm>
+#include <limits>
 #include <cctype>
 #include <cmath>
 #include <fstream>
@@ -198,6 +199,9 @@ struct Series {
   std::vector<double> values;
 };
 
+// The `ref` of lines_svg for no reference line (a double NaN: the NAN macro is a float).
+constexpr double kNoReference = std::numeric_limits<double>::quiet_NaN();
+
 // Lines over x = 0..n-1 between y_lo and y_hi; `ref` draws a dashed reference line (NaN: none).
 std::string lines_svg(const std::string& id, const std::string& aria, const std::vector<Series>& series, double y_lo,
                       double y_hi, double ref, const std::string& x_first, const std::string& x_last,
@@ -302,10 +306,10 @@ std::string figures_plots_html(const ReportData& d) {
   std::string h = "<h2>Possession over the games (team A's share)</h2>\n" +
                   lines_svg("possession-games", "team A's possession share per game", {pa}, 0, 1, 0.5, first, last, "games");
   h += "<h2>Stamina at the end of each game (team mean)</h2>\n" +
-       lines_svg("stamina-games", "mean stamina at the end of each game", {sa, sb}, 0, 8000, NAN, first, last, "games");
+       lines_svg("stamina-games", "mean stamina at the end of each game", {sa, sb}, 0, 8000, kNoReference, first, last, "games");
   h += "<h2>Stamina over match time (team mean, 10 slices per half, mean over the games)</h2>\n" +
        lines_svg("stamina-time", "mean stamina over match time", {{"A", "team-a", curves.stamina_a}, {"B", "team-b", curves.stamina_b}},
-                 0, 8000, NAN, "kick-off", "end", "match time");
+                 0, 8000, kNoReference, "kick-off", "end", "match time");
   h += "<h2>Possession over match time (team A's share, mean over the games)</h2>\n" +
        lines_svg("possession-time", "team A's possession share over match time", {{"A possession", "team-a", curves.possession_a}},
                  0, 1, 0.5, "kick-off", "end", "match time");
