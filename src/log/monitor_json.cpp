@@ -119,7 +119,7 @@ Result<std::string> param_message_json(std::string_view message) {
       body[name] = std::string(v.text());
     }
   }
-  return json{{head, body}}.dump();
+  return json{{head, body}}.dump(-1, ' ', false, json::error_handler_t::replace);  // bytes from the wire: not always UTF-8
 }
 
 Result<MonitorShow> parse_monitor_show(std::string_view text) {

@@ -95,5 +95,12 @@ TEST(MonitorJson, TextMonitorShowReadBack) {
   EXPECT_FALSE(parse_monitor_show("(show 1 (pm 3) ((b) 0 0"));
 }
 
+TEST(MonitorJson, ParamMessageWithBytesThatAreNotUtf8) {
+  // found by monitor_fuzz: the message comes from the wire, and nlohmann's dump threw on 0xFF
+  auto pt = param_message_json("(player_type (id 10)(name \"a\xff\"))");
+  ASSERT_TRUE(pt.has_value());
+  EXPECT_NE(pt->find("\"id\":10"), std::string::npos) << *pt;
+}
+
 }  // namespace
 }  // namespace gliders::log
