@@ -1,6 +1,8 @@
 // The formation editor's files and routes in the view server (formations.h).
 #include "gliders/view/formations.h"
 
+#include "gliders/log/rcg_writer.h"
+
 #include <fmt/core.h>
 #include <httplib.h>
 #include <unistd.h>
@@ -32,14 +34,6 @@ bool formation_name(const fs::path& p) {
   return ext == ".conf" || ext == ".json";
 }
 
-Result<std::string> read_text(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  if (!in) return fail(p.string(), 0, "cannot open");
-  std::ostringstream ss;
-  ss << in.rdbuf();
-  if (in.bad()) return fail(p.string(), 0, "read error");
-  return std::move(ss).str();
-}
 
 Result<FormationFormat> format_of(const std::string& name) {
   for (FormationFormat f : {FormationFormat::Csv, FormationFormat::TextV2, FormationFormat::Static, FormationFormat::Json})
@@ -58,7 +52,7 @@ Result<std::vector<FormationEntry>> list_formations(const fs::path& root, int ma
     std::error_code ec;
     const auto bytes = fs::file_size(real, ec);
     if (ec || bytes > kMaxFormationBytes) return;
-    auto text = read_text(real);
+    auto text = log::read_file(real.string());
     if (!text) return;
     auto f = Formation::parse(*text, entry.string());
     if (!f) return;  // some other .conf/.json file
@@ -290,7 +284,7 @@ void add_formation_routes(httplib::Server& http, const ServerOptions& options) {
     return *file;
   };
   const auto load = [](const fs::path& file, httplib::Response& res) -> std::optional<Formation> {
-    auto text = read_text(file);
+    auto text = log::read_file(file.string());
     if (!text) {
       send_text(res, 500, text.error().to_string());
       return std::nullopt;
@@ -368,7 +362,7 @@ void add_formation_routes(httplib::Server& http, const ServerOptions& options) {
       std::error_code ec;
       const fs::path source = formation_source_file(*log);
       if (fs::is_regular_file(source, ec)) {
-        auto text = read_text(source);
+        auto text = log::read_file(source.string());
         const json j = text ? json::parse(*text, nullptr, false) : json();
         if (j.is_object() && j.contains(side) && j[side].is_string()) {
           const fs::path dir = fs::weakly_canonical(j[side].get<std::string>(), ec);
