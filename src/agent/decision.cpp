@@ -103,9 +103,10 @@ Scene rotated_180(const Scene& s) {
 }
 
 // The holder's safety rule near our own goal (BaseBrain::with_ball).
-constexpr double kClearZoneX = -30.0;       ///< ball this deep in our half
-constexpr double kClearPressureDist = 4.0;  ///< m: an opponent this close to the ball
+constexpr double kClearZoneX = -25.0;       ///< ball this deep in our half
+constexpr double kClearPressureDist = 5.0;  ///< m: an opponent this close to the ball
 constexpr int kClearMargin = 3;             ///< a keep with less margin (steps) is cleared instead
+constexpr int kClearPassMargin = 2;         ///< a pass with less margin (steps) is cleared instead
 
 bool is_before_kick_off(const GameMode& m) {
   return m.type == PlayModeType::BeforeKickOff || m.type == PlayModeType::AfterGoal;
@@ -303,10 +304,12 @@ Act BaseBrain::with_ball(const Scene& s) {
     trace_.chosen = trace_candidate(r.chain);
     const ActionCandidate& first = r.chain.front().action;
     // near our goal a hold or dribble that an opponent may still reach risks a shot on our
-    // goal when it fails: the ball goes far away instead
-    const bool risky_keep = (first.kind == ActionKind::Hold || first.kind == ActionKind::Dribble) &&
-                            first.margin < kClearMargin;
-    if (s.ball.pos.x < kClearZoneX && risky_keep && ball_under_pressure(s, kClearPressureDist)) {
+    // goal when it fails: the ball goes far away instead. So does a pass that an opponent
+    // nearly reaches: against a pressing team most of them are intercepted there.
+    const bool keep = first.kind == ActionKind::Hold || first.kind == ActionKind::Dribble ||
+                      first.kind == ActionKind::SelfPass;
+    const bool risky = first.margin < (keep ? kClearMargin : kClearPassMargin) && first.kind != ActionKind::Shoot;
+    if (s.ball.pos.x < kClearZoneX && risky && ball_under_pressure(s, kClearPressureDist)) {
       act = execute_plan(s, clear_plan(s));
       if (act) act->named("clear_under_pressure");
     }

@@ -567,6 +567,10 @@ constexpr std::array<Vec2, 11> kBase{{{-50, 0}, {-14, -5}, {-14, 5}, {-12, -17},
                                       {1, -10}, {1, 10}, {10, -20}, {10, 20}, {12, 0}}};
 constexpr std::array<int, 11> kLine{0, 1, 1, 1, 1, 2, 2, 2, 3, 3, 3};
 
+/// m the defenders keep goal side of the ball (ball x in our half): 3 at midfield and up to
+/// x = -18, growing to 8 at the penalty area's line.
+double defender_gap(double bx) { return 3.0 + 5.0 * std::clamp((-bx - 18.0) / 18.0, 0.0, 1.0); }
+
 Formation from_rule(const Rule& r) {
   std::vector<FormationSample> samples;
   for (double bx : {-52.5, -36.0, -18.0, 0.0, 18.0, 36.0, 52.5})
@@ -581,9 +585,12 @@ Formation from_rule(const Rule& r) {
         } else {
           p.x = kBase[u].x + r.shift_x + bx * r.follow_x[line];
           p.y = kBase[u].y * r.spread_y + by * r.follow_y[line];
-          // defenders stay goal-side of a ball in our half
-          if (line == 1 && bx < 0.0) p.x = std::min(p.x, bx - 3.0);
-          p.x = std::clamp(p.x, line == 1 ? -47.0 : -45.0, line == 3 ? 44.0 : 38.0);
+          // defenders stay goal-side of a ball in our half, the deeper the ball the wider the
+          // gap: near our box an attacker behind the line is one pass from a shot
+          if (line == 1 && bx < 0.0) p.x = std::min(p.x, bx - defender_gap(bx));
+          // midfielders close to a ball deep in our half, to screen the box
+          if (line == 2 && bx < -20.0) p.x = std::min(p.x, bx + 4.0);
+          p.x = std::clamp(p.x, line == 1 ? -48.0 : -45.0, line == 3 ? 44.0 : 38.0);
           p.y = std::clamp(p.y, -31.0, 31.0);
         }
         s.players[u] = p;

@@ -14,8 +14,9 @@ Vec2 goalie_position(const Scene& s) {
   const Vec2 goal{-kPitchHalfLength, 0.0};
   const double post_y = s.sp.goal_width / 2.0;
   const Vec2 ball = s.ball.pos;
-  // further out when the ball is far (he has time to come back), near the line when it is close
-  const double depth = std::clamp(ball.dist(goal) * 0.1, 1.0, 4.0);
+  // further out when the ball is far (he has time to come back), nearer the line when it is
+  // close; a step out narrows the angle a close shot can beat him at
+  const double depth = std::clamp(ball.dist(goal) * 0.18, 1.5, 5.0);
   const double line_x = -kPitchHalfLength + depth;
   if (ball.x <= line_x + 0.5) {
     // the ball level with him or behind: guard the near post

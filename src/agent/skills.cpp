@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "gliders/agent/actions.h"
 #include "gliders/agent/intercept.h"
 #include "gliders/agent/kick.h"
 #include "gliders/core/angle.h"
@@ -314,28 +315,39 @@ std::optional<KickPlan> best_dribble(const Scene& s) {
   return best;
 }
 
+namespace {
+constexpr int kClearSteps = 30;      ///< steps of a clear's path that are checked
+constexpr int kClearMarginCap = 8;   ///< steps of margin beyond which a clear is as safe as it gets
+}  // namespace
+
 KickPlan clear_plan(const Scene& s) {
+  // A clear is a long kick away from our goal: of the directions ahead, the one whose path the
+  // opponents reach latest (a pressing team intercepts most clears aimed at open space only by
+  // angle), then the one that gains most ground; one that leaves the pitch in our half gives
+  // them a throw-in near our goal.
   KickPlan best;
   best.kind = "clear";
   best.first_speed = s.sp.ball_speed_max;
+  const bool pressed = ball_under_pressure(s, ActionGenConfig{}.pressure_dist);
   double best_score = -1e9;
-  for (double dir = -70.0; dir <= 70.0; dir += 10.0) {
-    const Vec2 target = s.ball.pos + Vec2::polar(30.0, dir);
-    const Vec2 clamped{std::clamp(target.x, -50.0, 50.0), std::clamp(target.y, -32.0, 32.0)};
-    double open = 30.0;
-    for (const auto& o : s.opponents) {
-      if (o.pos_count > 30) continue;
-      // distance of the opponent from the kick line
-      const Vec2 u = (clamped - s.ball.pos).with_length(1.0);
-      const Vec2 r = o.pos - s.ball.pos;
-      const double along = r.dot(u);
-      if (along < 0.0) continue;
-      open = std::min(open, std::fabs(u.cross(r)) + 0.1 * along);
+  for (double dir = -80.0; dir <= 80.0; dir += 10.0) {
+    const double speed = pressed ? std::clamp(max_one_step_speed(s, dir), 1.5, s.sp.ball_speed_max)
+                                 : s.sp.ball_speed_max;
+    const Vec2 vel = Vec2::polar(speed, dir);
+    const int margin = std::min(opponent_margin(s, s.ball.pos, vel, kClearSteps, false), kClearMarginCap);
+    // where the ball stops, or leaves the pitch
+    Vec2 end = s.ball.pos;
+    for (int n = 1; n <= kClearSteps; ++n) {
+      const Vec2 p = ball_pos_after(s.ball.pos, vel, n, s.sp.ball_decay);
+      if (!on_pitch(p)) break;
+      end = p;
     }
-    const double score = open + 0.1 * (clamped.x - s.ball.pos.x);
+    if (end.dist(s.ball.pos) < 5.0) end = s.ball.pos + Vec2::polar(5.0, dir);  // the kick's direction still
+    const bool out_in_our_half = end.x < 0.0 && std::fabs(end.y) > kPitchHalfWidth - 3.0;
+    const double score = 1.5 * margin + 0.15 * (end.x - s.ball.pos.x) - (out_in_our_half ? 6.0 : 0.0);
     if (score > best_score) {
       best_score = score;
-      best.target = clamped;
+      best.target = Vec2{std::clamp(end.x, -50.0, 50.0), std::clamp(end.y, -32.0, 32.0)};
       best.score = score;
     }
   }

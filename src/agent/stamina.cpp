@@ -22,6 +22,8 @@ double positioning_dash_power(const Scene& s, const InterceptTable& table, bool&
   const bool beaten = their_ball && s.ball.pos.x < 0.0 && s.ball.pos.x < s.self.pos.x + def.urgent_back &&
                       s.self.pos.x > s.ball.pos.x - 2.0 && s.self.pos.x < 0.0;
   if (beaten && !recovering) return max_power;
+  // their ball deep in our half: every defender's step late is an attacker free in our box
+  if (their_ball && s.ball.pos.x < def.danger_x && !recovering) return max_power;
   if (recovering) return std::max(0.0, inc - def.recover_pace);
   if (s.offside_line_x > 0.0 && s.self.pos.x > s.offside_line_x) return max_power;  // back onside
   const bool teammate_holds = table.teammate.steps == 0 && s.ball.dist_from_self < 20.0;

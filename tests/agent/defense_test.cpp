@@ -4,8 +4,10 @@
 #include "gliders/agent/actions.h"
 #include "gliders/agent/decision.h"
 #include "gliders/agent/defense.h"
+#include "gliders/agent/formation.h"
 #include "gliders/agent/goalie.h"
 #include "gliders/agent/kick.h"
+#include "gliders/agent/skills.h"
 #include "gliders/agent/stamina.h"
 #include "skills_test_support.h"
 
@@ -117,6 +119,57 @@ TEST(Goalie, CatchesABallNearTheCornerOfTheCatchArea) {
   EXPECT_NE(c->a1, 0.0);  // aimed aside so the ball lies in the corner
   s.ball.pos = {-48.5, 0.0};  // 1.5 m: out of reach
   EXPECT_FALSE(goalie_catch(s, false).has_value());
+}
+
+TEST(Goalie, StepsOutAgainstADistantBall) {
+  // the farther the ball, the farther he stands off the line (the angle he covers grows)
+  Scene near = make_scene({-51, 0}, 0.0, {-42, 0});
+  Scene far = make_scene({-51, 0}, 0.0, {-25, 0});
+  const Vec2 pn = goalie_position(near), pf = goalie_position(far);
+  EXPECT_GT(pf.x, pn.x + 2.0);
+  EXPECT_GE(pf.x, -kPitchHalfLength + 4.5);
+  EXPECT_LT(pf.x, -kPitchHalfLength + 5.5);
+  EXPECT_GE(pn.x, -kPitchHalfLength + 1.5 - 1e-9);
+}
+
+// ---- formation shape ----
+TEST(DefenceShape, DefendersKeepAWiderGapToADeeperBall) {
+  const FormationSet f = FormationSet::builtin();
+  for (const Formation* form : {&f.defense, &f.normal, &f.setplay_theirs}) {
+    for (double by : {-20.0, 0.0, 20.0}) {
+      const auto deep = form->positions({-36.0, by});
+      const auto mid = form->positions({-18.0, by});
+      for (int u = 2; u <= 5; ++u) {  // the back four
+        EXPECT_LE(deep[static_cast<std::size_t>(u - 1)].x, -36.0 - 7.9) << "unum " << u;
+        EXPECT_LE(mid[static_cast<std::size_t>(u - 1)].x, -18.0 - 2.9) << "unum " << u;
+      }
+      // the midfield screens a deep ball: not more than 4 m ahead of it
+      for (int u = 6; u <= 8; ++u) EXPECT_LE(deep[static_cast<std::size_t>(u - 1)].x, -36.0 + 4.0 + 1e-9) << "unum " << u;
+    }
+  }
+}
+
+// ---- clearing ----
+TEST(Clear, AvoidsTheOpponentOnTheStraightLine) {
+  Scene s = make_scene({-35, 0}, 0.0, {-34.5, 0.0});
+  const KickPlan free = clear_plan(s);
+  EXPECT_GT(free.target.x, s.ball.pos.x + 20.0);  // away from our goal
+  // an opponent and his mate wait on the clear's straight line: the clear goes wide of them
+  s.opponents.push_back(player(Team::Theirs, 6, {-20, 0}, 180.0));
+  s.opponents.push_back(player(Team::Theirs, 7, {-12, 2}, 180.0));
+  const KickPlan c = clear_plan(s);
+  const double dir = (c.target - s.ball.pos).th();
+  EXPECT_GT(std::fabs(dir), 15.0);
+  EXPECT_LT(std::fabs(dir), 85.0);
+  EXPECT_GE(opponent_margin(s, s.ball.pos, (c.target - s.ball.pos).with_length(c.first_speed), 30, false), 1);
+}
+
+TEST(Clear, NotOutOfPlayInOurHalfWhenTheFieldIsOpen) {
+  // near the touch line in our half, an open pitch: the clear stays in play
+  Scene s = make_scene({-30, -30}, 0.0, {-29.5, -30.0});
+  const KickPlan c = clear_plan(s);
+  EXPECT_LT(std::fabs(c.target.y), kPitchHalfWidth - 3.0 + 1e-9);
+  EXPECT_GT(c.target.x, s.ball.pos.x);
 }
 
 // ---- pressure ----

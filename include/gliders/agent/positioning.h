@@ -56,13 +56,13 @@ struct PositioningDef {
   double offside_margin = 1.0;     ///< m: candidates stay this far behind the offside line
 
   // ---- field control (their ball) ----
-  int markers = 5;                 ///< players (deepest homes, goalie excluded) that may mark
-  int max_dangerous = 5;           ///< opponents considered, by danger
+  int markers = 7;                 ///< players (deepest homes, goalie excluded) that may mark: defenders and midfielders
+  int max_dangerous = 7;           ///< opponents considered, by danger
   double danger_range = 40.0;      ///< m from our goal at which an opponent's danger is 0
   double max_mark_from_home = 22.0;///< m: a marker's home must be this close to his opponent
   double mark_dist = 1.5;          ///< m: the mark point, goal side of the opponent
   double block_dist = 5.0;         ///< m: the block point on the opponent -> our goal line
-  double mark_weight = 14.0;       ///< value of marking an opponent of danger 1
+  double mark_weight = 18.0;       ///< value of marking an opponent of danger 1
   double block_weight = 11.0;      ///< value of blocking an opponent of danger 1
   double holder_block_bonus = 4.0; ///< extra block value against the opponent at the ball
 

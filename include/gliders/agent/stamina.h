@@ -18,6 +18,7 @@ struct StaminaDef {
   double support_pace = 1.1;    ///< near a teammate who holds the ball
   double idle_pace = 0.5;       ///< the ball far ahead and safely ours
   double urgent_back = 10.0;    ///< m: their ball this close behind/ahead of a defender = sprint
+  double danger_x = -15.0;      ///< their ball nearer our goal than this: everybody at full power
 };
 
 inline StaminaDef DefaultStaminaDef() { return {}; }
