@@ -353,7 +353,7 @@ Act BaseBrain::without_ball(const Scene& s) {
   // near our goal a likely tackle beats waiting for a certain one: his next kick may be a shot
   const double tackle_min = s.ball.pos.x < -kPenaltyAreaX + 5.0 ? 0.6 : 0.8;
   if (!locked && opp_has_ball && tackle_probability(s) >= tackle_min)
-    return tackle_towards(s, {kPitchHalfLength, 0.0});
+    return tackle_clear(s);
 
   const InterceptTable table = intercept_table(s);
   const int self_min = table.self.steps, mate_min = table.teammate.steps, opp_min = table.opponent.steps;

@@ -138,11 +138,6 @@ double tackle_probability(const Scene& s) {
   return fail >= 1.0 ? 0.0 : 1.0 - fail;
 }
 
-Act tackle_towards(const Scene& s, Vec2 target) {
-  const double dir = normalize_deg((target - s.ball.pos).th() - s.self.body);
-  return Act::tackle(std::clamp(dir, s.sp.minmoment, s.sp.maxmoment)).named("tackle");
-}
-
 // ------------------------------------------------------------------------------------------
 namespace {
 
@@ -320,11 +315,38 @@ constexpr int kClearSteps = 30;      ///< steps of a clear's path that are check
 constexpr int kClearMarginCap = 8;   ///< steps of margin beyond which a clear is as safe as it gets
 }  // namespace
 
+namespace {
+
+/// How good a clear with the ball's velocity `vel` is (higher is better), and where the ball
+/// stops or leaves the pitch: the steps of margin before an opponent reaches its path, then the
+/// ground gained; one that leaves the pitch in our half gives them a throw-in near our goal.
+double clear_score(const Scene& s, Vec2 vel, Vec2& end) {
+  const int margin = std::min(opponent_margin(s, s.ball.pos, vel, kClearSteps, false), kClearMarginCap);
+  end = s.ball.pos;
+  bool over_our_line = false;
+  for (int n = 1; n <= kClearSteps; ++n) {
+    const Vec2 p = ball_pos_after(s.ball.pos, vel, n, s.sp.ball_decay);
+    if (!on_pitch(p)) {
+      if (p.x < -kPitchHalfLength) {
+        // into our goal, or a corner for them
+        const double y = end.y + (p.y - end.y) * (-kPitchHalfLength - end.x) / (p.x - end.x);
+        if (std::fabs(y) < s.sp.goal_width / 2.0 + 1.0) return -1e6;
+        over_our_line = true;
+      }
+      break;
+    }
+    end = p;
+  }
+  const bool out_in_our_half = end.x < 0.0 && std::fabs(end.y) > kPitchHalfWidth - 3.0;
+  const double gain = end.x - s.ball.pos.x;
+  return 1.5 * margin + (gain > 0.0 ? 0.15 : 0.4) * gain - (out_in_our_half ? 6.0 : 0.0) - (over_our_line ? 10.0 : 0.0);
+}
+
+}  // namespace
+
 KickPlan clear_plan(const Scene& s) {
-  // A clear is a long kick away from our goal: of the directions ahead, the one whose path the
-  // opponents reach latest (a pressing team intercepts most clears aimed at open space only by
-  // angle), then the one that gains most ground; one that leaves the pitch in our half gives
-  // them a throw-in near our goal.
+  // A clear is a long kick away from our goal, in the direction whose path the opponents reach
+  // latest (a pressing team intercepts most clears aimed at open space by angle only).
   KickPlan best;
   best.kind = "clear";
   best.first_speed = s.sp.ball_speed_max;
@@ -333,18 +355,9 @@ KickPlan clear_plan(const Scene& s) {
   for (double dir = -80.0; dir <= 80.0; dir += 10.0) {
     const double speed = pressed ? std::clamp(max_one_step_speed(s, dir), 1.5, s.sp.ball_speed_max)
                                  : s.sp.ball_speed_max;
-    const Vec2 vel = Vec2::polar(speed, dir);
-    const int margin = std::min(opponent_margin(s, s.ball.pos, vel, kClearSteps, false), kClearMarginCap);
-    // where the ball stops, or leaves the pitch
-    Vec2 end = s.ball.pos;
-    for (int n = 1; n <= kClearSteps; ++n) {
-      const Vec2 p = ball_pos_after(s.ball.pos, vel, n, s.sp.ball_decay);
-      if (!on_pitch(p)) break;
-      end = p;
-    }
+    Vec2 end;
+    const double score = clear_score(s, Vec2::polar(speed, dir), end);
     if (end.dist(s.ball.pos) < 5.0) end = s.ball.pos + Vec2::polar(5.0, dir);  // the kick's direction still
-    const bool out_in_our_half = end.x < 0.0 && std::fabs(end.y) > kPitchHalfWidth - 3.0;
-    const double score = 1.5 * margin + 0.15 * (end.x - s.ball.pos.x) - (out_in_our_half ? 6.0 : 0.0);
     if (score > best_score) {
       best_score = score;
       best.target = Vec2{std::clamp(end.x, -50.0, 50.0), std::clamp(end.y, -32.0, 32.0)};
@@ -353,6 +366,30 @@ KickPlan clear_plan(const Scene& s) {
   }
   best.ball_steps = ball_steps_to_travel(best.first_speed, best.target.dist(s.ball.pos), s.sp.ball_decay).value_or(50);
   return best;
+}
+
+Vec2 tackle_push(const Scene& s, double dir) {
+  const double ball_dir = std::fabs(normalize_deg((s.ball.pos - s.self.pos).th() - s.self.body));
+  const double a = std::fabs(std::clamp(normalize_deg(dir), s.sp.minmoment, s.sp.maxmoment));
+  const double power = s.sp.max_back_tackle_power + (s.sp.max_tackle_power - s.sp.max_back_tackle_power) * (1.0 - a / 180.0);
+  const double eff = power * s.sp.tackle_power_rate * (1.0 - 0.5 * ball_dir / 180.0);
+  return Vec2::polar(eff, s.self.body + dir);
+}
+
+Act tackle_clear(const Scene& s) {
+  // the push is strongest straight ahead and fades to nothing behind the player: rate each
+  // direction by the ball's velocity after it, as a clear
+  double best_dir = 0.0, best_score = -1e9;
+  for (double dir = -170.0; dir <= 180.0; dir += 10.0) {
+    Vec2 end;
+    const Vec2 vel = s.ball.vel + tackle_push(s, dir);
+    const double score = clear_score(s, vel, end) + 2.0 * std::min(vel.r(), 2.0);
+    if (score > best_score) {
+      best_score = score;
+      best_dir = dir;
+    }
+  }
+  return Act::tackle(std::clamp(best_dir, s.sp.minmoment, s.sp.maxmoment)).named("tackle");
 }
 
 }  // namespace gliders::agent

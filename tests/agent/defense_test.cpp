@@ -172,6 +172,44 @@ TEST(Clear, NotOutOfPlayInOurHalfWhenTheFieldIsOpen) {
   EXPECT_GT(c.target.x, s.ball.pos.x);
 }
 
+// ---- tackling ----
+TEST(Tackle, PushIsStrongestStraightAheadAndNoneBehind) {
+  Scene s = make_scene({0, 0}, 0.0, {1.0, 0.0});
+  EXPECT_NEAR(tackle_push(s, 0.0).r(), s.sp.max_tackle_power * s.sp.tackle_power_rate, 1e-9);
+  EXPECT_NEAR(tackle_push(s, 90.0).r(), 0.5 * s.sp.max_tackle_power * s.sp.tackle_power_rate, 1e-9);
+  EXPECT_NEAR(tackle_push(s, 180.0).r(), s.sp.max_back_tackle_power * s.sp.tackle_power_rate, 1e-9);
+}
+
+TEST(Tackle, ADefenderRunningBackPushesTheBallAsideNotNowhere) {
+  // a defender running back to our goal (his body towards it) beside the dribbler: "towards
+  // their goal" would be a push backwards, which is none with the default
+  // max_back_tackle_power; he pushes the ball across instead, away from the attacker
+  Scene s = make_scene({-30, 0}, 180.0, {-31.0, 0.3});
+  s.opponents.push_back(player(Team::Theirs, 9, {-31.2, 1.2}, 180.0));
+  ASSERT_NEAR(tackle_push(s, 180.0).r(), 0.0, 1e-9);
+  const Act a = tackle_clear(s);
+  ASSERT_EQ(a.body, BodyCommand::Tackle);
+  const Vec2 vel = s.ball.vel + tackle_push(s, a.a1);
+  EXPECT_GT(vel.r(), 1.0);
+  EXPECT_GT(vel.x, -0.9);  // not on towards our goal
+  EXPECT_LT(vel.y, 0.0);   // away from the attacker's side
+}
+
+TEST(Tackle, NeverIntoOurOwnGoal) {
+  // on our goal line, facing our goal: the strongest push (straight ahead) would score for them
+  Scene s = make_scene({-47.5, 0}, 180.0, {-48.5, 0.0});
+  s.opponents.push_back(player(Team::Theirs, 9, {-47.0, 1.0}, 180.0));
+  const Act a = tackle_clear(s);
+  Vec2 p = s.ball.pos, v = s.ball.vel + tackle_push(s, a.a1);
+  for (int n = 0; n < 40 && p.x > -kPitchHalfLength; ++n) {
+    p += v;
+    v *= s.sp.ball_decay;
+  }
+  if (p.x <= -kPitchHalfLength) {
+    EXPECT_GT(std::fabs(p.y), s.sp.goal_width / 2.0) << "own goal";
+  }
+}
+
 // ---- pressure ----
 TEST(Pressure, FirstActionsAreSingleKicksWhenAnOpponentIsClose) {
   Scene s = make_scene({0, 0}, 0.0, {0.6, 0.0});

@@ -120,8 +120,12 @@ std::optional<Act> turn_to_point(const Scene& s, Vec2 point, double tol = 1.0);
 // ---- tackle ----
 /// Success probability of a tackle now (spec 4.8, normal tackle); 0 behind the player.
 double tackle_probability(const Scene& s);
-/// Tackle towards `target` (the pushing direction relative to the body).
-Act tackle_towards(const Scene& s, Vec2 target);
+/// The ball's acceleration from a successful tackle in direction `dir` (degrees, body frame):
+/// full straight ahead, fading to max_back_tackle_power behind, less for a ball off the body axis.
+Vec2 tackle_push(const Scene& s, double dir);
+/// The tackle whose push sends the ball (its current velocity included) where a clear would go:
+/// the path the opponents reach latest, away from our goal (see clear_plan).
+Act tackle_clear(const Scene& s);
 
 // ---- shoot, pass, dribble ----
 struct KickPlan {
