@@ -106,6 +106,7 @@ Scene rotated_180(const Scene& s) {
 constexpr double kClearZoneX = -25.0;       ///< ball this deep in our half
 constexpr double kClearPressureDist = 5.0;  ///< m: an opponent this close to the ball
 constexpr int kClearMargin = 3;             ///< a keep with less margin (steps) is cleared instead
+constexpr double kKickerSearchDist = 2.5;  ///< m: who kicked is looked for this close to the ball
 constexpr int kClearPassMargin = 2;         ///< a pass with less margin (steps) is cleared instead
 
 bool is_before_kick_off(const GameMode& m) {
@@ -174,7 +175,23 @@ void BaseBrain::remember(const Scene& s) {
     if (m.pos_count <= 1 && m.pos.dist(s.ball.pos) <= s.default_type.kickable_area(s.sp)) mem_.last_toucher = Team::Ours;
   for (const auto& o : s.opponents)
     if (o.pos_count <= 1 && o.pos.dist(s.ball.pos) <= s.default_type.kickable_area(s.sp)) mem_.last_toucher = Team::Theirs;
+  // a kick seen as a jump in the ball's velocity was made by the player nearest to where the
+  // ball was (the goalie's back-pass rule needs this for passes from far away, whose kicker
+  // he did not see at the ball)
+  if (mem_.prev_ball_vel && s.ball.vel_count == 0) {
+    const Vec2 expected = *mem_.prev_ball_vel * s.sp.ball_decay;
+    if ((s.ball.vel - expected).r() > 0.4 + 0.1 * s.ball.vel.r()) {
+      double best = kKickerSearchDist;
+      for (const auto* list : {&s.teammates, &s.opponents})
+        for (const auto& p : *list)
+          if (p.pos_count <= 5 && p.pos.dist(mem_.prev_ball_pos) < best) {
+            best = p.pos.dist(mem_.prev_ball_pos);
+            mem_.last_toucher = list == &s.teammates ? Team::Ours : Team::Theirs;
+          }
+    }
+  }
   if (mem_.last_body == BodyCommand::Kick) mem_.last_toucher = Team::Ours;
+  mem_.prev_ball_pos = s.ball.pos;
   mem_.prev_ball_vel.reset();
   if (s.ball.vel_count == 0) mem_.prev_ball_vel = s.ball.vel;
 }

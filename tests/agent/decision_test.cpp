@@ -141,6 +141,30 @@ TEST(Goalie, NoCatchAfterOwnTeamsTouch) {
   EXPECT_FALSE(goalie_catch(s, false).has_value());
 }
 
+TEST(Goalie, NoCatchOfABackPassFromATeammateHeDidNotSeeAtTheBall) {
+  // a defender far out passes back: the goalie sees the ball's velocity jump next to him, and
+  // must not catch it when it arrives (an indirect free kick in our box)
+  BaseBrain b;
+  Scene s = make_scene({-50, 0}, 0.0, {-30.0, 5.0});
+  s.self.unum = 1;
+  s.self.goalie = true;
+  s.teammates.push_back(player(Team::Ours, 3, {-29.4, 5.0}));
+  s.teammates.back().pos_count = 4;  // seen a while ago
+  s.opponents.push_back(player(Team::Theirs, 9, {-20, -10}));
+  b.decide(s);
+  s.ball.pos = {-32.0, 4.7};
+  s.ball.vel = {-2.0, -0.3};  // the pass
+  s.cycle += 1;
+  b.decide(s);
+  EXPECT_EQ(b.memory().last_toucher, Team::Ours);
+  // ... and later it reaches him
+  s.ball.pos = {-49.3, 0.4};
+  s.ball.vel = {-0.4, -0.05};
+  s.cycle += 9;
+  const Act a = b.decide(s);
+  EXPECT_NE(a.body, BodyCommand::Catch);
+}
+
 TEST(Goalie, PositionBetweenBallAndGoal) {
   Scene s = make_scene({-50, 0}, 0.0, {-30, 20});
   const Vec2 p = goalie_position(s);

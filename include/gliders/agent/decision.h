@@ -56,6 +56,7 @@ struct BaseMemory {
   int goalie_moves = 0;
   BodyCommand last_body = BodyCommand::None;
   std::optional<Vec2> prev_ball_vel;  ///< last cycle's ball velocity, when it was observed
+  Vec2 prev_ball_pos;             ///< last cycle's ball position estimate
   bool recovering = false;        ///< stamina recovery mode (positioning_dash_power)
 };
 
