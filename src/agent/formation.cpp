@@ -590,6 +590,8 @@ Formation from_rule(const Rule& r) {
           if (line == 1 && bx < 0.0) p.x = std::min(p.x, bx - defender_gap(bx));
           // midfielders close to a ball deep in our half, to screen the box
           if (line == 2 && bx < -20.0) p.x = std::min(p.x, bx + 4.0);
+          // the forwards come back to pick up what the box spills out
+          if (line == 3 && bx < -20.0) p.x = std::min(p.x, bx + 12.0);
           p.x = std::clamp(p.x, line == 1 ? -48.0 : -45.0, line == 3 ? 44.0 : 38.0);
           p.y = std::clamp(p.y, -31.0, 31.0);
         }
