@@ -145,6 +145,8 @@ TEST(DefenceShape, DefendersKeepAWiderGapToADeeperBall) {
       }
       // the midfield screens a deep ball: not more than 4 m ahead of it
       for (int u = 6; u <= 8; ++u) EXPECT_LE(deep[static_cast<std::size_t>(u - 1)].x, -36.0 + 4.0 + 1e-9) << "unum " << u;
+      // and the forwards come back to 12 m ahead of it
+      for (int u = 9; u <= 11; ++u) EXPECT_LE(deep[static_cast<std::size_t>(u - 1)].x, -36.0 + 12.0 + 1e-9) << "unum " << u;
     }
   }
 }
