@@ -369,7 +369,7 @@ Act BaseBrain::without_ball(const Scene& s) {
     if (o.pos_count <= 1 && o.pos.dist(s.ball.pos) <= s.default_type.kickable_area(s.sp)) opp_has_ball = true;
   // near our goal a likely tackle beats waiting for a certain one: his next kick may be a shot
   const double tackle_min = s.ball.pos.x < -kPenaltyAreaX + 5.0 ? 0.6 : 0.8;
-  if (!locked && opp_has_ball && tackle_probability(s) >= tackle_min)
+  if (!locked && opp_has_ball && tackle_probability(s) >= tackle_min && !tackle_may_be_foul(s))
     return tackle_clear(s);
 
   const InterceptTable table = intercept_table(s);

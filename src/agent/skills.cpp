@@ -311,6 +311,8 @@ std::optional<KickPlan> best_dribble(const Scene& s) {
 }
 
 namespace {
+constexpr double kFoulSafety = 0.2;     ///< m of error allowed in the foul geometry
+constexpr double kFoulSafetyDeg = 10.0; ///< degrees of error in his body direction
 constexpr int kClearSteps = 30;      ///< steps of a clear's path that are checked
 constexpr int kClearMarginCap = 8;   ///< steps of margin beyond which a clear is as safe as it gets
 }  // namespace
@@ -366,6 +368,27 @@ KickPlan clear_plan(const Scene& s) {
   }
   best.ball_steps = ball_steps_to_travel(best.first_speed, best.target.dist(s.ball.pos), s.sp.ball_decay).value_or(50);
   return best;
+}
+
+bool tackle_may_be_foul(const Scene& s) {
+  // the referee's charge: an opponent at the ball who stands no farther from us than the ball,
+  // ahead of us on the line to it, within both bodies' width of that line, and faces within 90
+  // degrees of it (whether he dashed we cannot see: assume he did)
+  const Vec2 to_ball = s.ball.pos - s.self.pos;
+  const double ball_dist = to_ball.r();
+  if (ball_dist < 1e-6) return false;
+  const double ball_angle = to_ball.th();
+  for (const auto& o : s.opponents) {
+    if (o.pos_count > 3) continue;
+    const PlayerType& t = s.type_of(o);
+    if (o.pos.dist(s.ball.pos) > t.kickable_area(s.sp) + kFoulSafety) continue;
+    const Vec2 rel = (o.pos - s.self.pos).rotated(-ball_angle);
+    if (rel.r() > ball_dist + kFoulSafety || rel.x < -kFoulSafety) continue;
+    if (std::fabs(rel.y) > t.player_size + s.self_type.player_size + kFoulSafety) continue;
+    if (o.body_count <= 3 && std::fabs(normalize_deg(o.body - ball_angle)) > 90.0 + kFoulSafetyDeg) continue;
+    return true;
+  }
+  return false;
 }
 
 Vec2 tackle_push(const Scene& s, double dir) {

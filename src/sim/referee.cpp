@@ -971,7 +971,9 @@ FoulOutcome check_foul(World& w, int tackler, bool foul) {
         o.charge = true;
       }
     }
-    if (w.player(i).dash_cycles <= 0) continue;  // has not dashed recently
+    // "dashed recently": a dash this cycle (1) or in the previous one (0, after the step's
+    // decrement); -1 is longer ago (rcssserver's Player::dashed() tests >= 0)
+    if (w.player(i).dash_cycles < 0) continue;
     Vec2 rel = w.player(i).pos - tpos;
     if (rel.r2() > ball_dist2) continue;
     rel = rel.rotated(-ball_angle);

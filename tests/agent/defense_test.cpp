@@ -212,6 +212,19 @@ TEST(Tackle, NeverIntoOurOwnGoal) {
   }
 }
 
+TEST(Tackle, FoulRiskWhenTheOpponentStandsBetweenUsAndTheBall) {
+  Scene s = make_scene({0, 0}, 0.0, {1.5, 0.0});
+  s.opponents.push_back(player(Team::Theirs, 9, {0.9, 0.1}, 0.0));  // in front of us, on the ball
+  EXPECT_TRUE(tackle_may_be_foul(s));
+  s.opponents.back().body = 180.0;  // facing us: the referee lets it go
+  EXPECT_FALSE(tackle_may_be_foul(s));
+  s.opponents.back().body = 0.0;
+  s.opponents.back().pos = {2.1, 0.0};  // beyond the ball
+  EXPECT_FALSE(tackle_may_be_foul(s));
+  s.opponents.back().pos = {0.9, 0.9};  // beside the line, wider than both bodies
+  EXPECT_FALSE(tackle_may_be_foul(s));
+}
+
 // ---- pressure ----
 TEST(Pressure, FirstActionsAreSingleKicksWhenAnOpponentIsClose) {
   Scene s = make_scene({0, 0}, 0.0, {0.6, 0.0});

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "gliders/sim/physics.h"
 #include "referee_support.h"
 
 namespace gliders::sim {
@@ -700,10 +701,28 @@ TEST(RefereeFoul, NormalTackleFromBehindIsAFoulRedCardProbabilityGivesYellow) {
   EXPECT_EQ(texts(out), (std::vector<std::string>{"foul_charge_l", "yellow_card_l_6"}));
 }
 
+TEST(RefereeFoul, VictimWhoDashedInThePreviousCycleIsFouled) {
+  // his dash of the previous cycle was counted down once by the step: still "dashed recently"
+  World w = foul_world(1.0);
+  w.player(R(10)).dash_cycles = 1;
+  reset_command_flags(w, R(10));
+  ASSERT_EQ(w.player(R(10)).dash_cycles, 0);
+  Outbox out;
+  referee::on_tackle(w, out, L(6), 1.5, false);
+  EXPECT_EQ(w.mode, PlayMode::FoulCharge_l);
+  // two steps ago is too long
+  World w2 = foul_world(1.0);
+  reset_command_flags(w2, R(10));
+  reset_command_flags(w2, R(10));
+  Outbox out2;
+  referee::on_tackle(w2, out2, L(6), 1.5, false);
+  EXPECT_EQ(w2.mode, PlayMode::PlayOn);
+}
+
 TEST(RefereeFoul, VictimThatDidNotDashOrFacesAwayIsNoFoul) {
   for (int variant = 0; variant < 2; ++variant) {
     World w = foul_world(1.0);
-    if (variant == 0) w.player(R(10)).dash_cycles = 0;
+    if (variant == 0) w.player(R(10)).dash_cycles = -1;  // his last dash is two steps old
     else w.player(R(10)).body = 150.0;
     Outbox out;
     referee::on_tackle(w, out, L(6), 1.5, false);

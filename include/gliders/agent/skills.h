@@ -120,6 +120,9 @@ std::optional<Act> turn_to_point(const Scene& s, Vec2 point, double tol = 1.0);
 // ---- tackle ----
 /// Success probability of a tackle now (spec 4.8, normal tackle); 0 behind the player.
 double tackle_probability(const Scene& s);
+/// A normal tackle now could be called a foul: an opponent at the ball stands between us and
+/// it, facing along our line to the ball (spec 7.10; his dash is assumed).
+bool tackle_may_be_foul(const Scene& s);
 /// The ball's acceleration from a successful tackle in direction `dir` (degrees, body frame):
 /// full straight ahead, fading to max_back_tackle_power behind, less for a ball off the body axis.
 Vec2 tackle_push(const Scene& s, double dir);
