@@ -143,6 +143,12 @@ void CoachAgent::on_datagram(std::string_view text, std::vector<std::string>& ou
       return;
     }
     case PerceptKind::SeeGlobal: {
+      if (p->global.time < see_.time) {
+        // Reordered on the way (real time): older than the one we have, so it would move the
+        // picture and the type estimates back in time.
+        ++stale_see_;
+        return;
+      }
       if (see_.time > 0 && p->global.time > see_.time + 1) missed_see_ += p->global.time - see_.time - 1;
       // After the regulation end a standing clock with play believed on: time_over was lost.
       stood_ = p->global.time == see_.time ? stood_ + 1 : 0;

@@ -55,16 +55,35 @@ void PlayerAgent::on_datagram(std::string_view text, std::vector<std::string>& o
     ++stats_.parse_failures;
     return;
   }
+  if (!connected_ && p->kind == PerceptKind::See && cfg_.reconnect_unum <= 0) {
+    // The server sees us, so it accepted an init whose reply got lost. A second init would be
+    // refused (the server has us on this address) and one from another address would take a
+    // second slot; but a player that has not moved yet stands where the server put it, which
+    // tells its side and number.
+    if (const auto place = initial_place_from_see(p->see)) {
+      wm_.set_identity(place->side, place->unum, cfg_.goalie, cfg_.team);
+      connected_ = true;
+      init_reply_lost_ = true;
+      if (!sent_setup_) {
+        out.emplace_back("(clang (ver 7 8))");
+        sent_setup_ = true;
+      }
+    }
+  }
   if (!connected_ && p->kind != PerceptKind::Init && p->kind != PerceptKind::Error &&
       ++datagrams_before_init_ >= cfg_.init_lost_after) {
-    // The server talks to us, so it accepted an init whose reply got lost: without it the
-    // side and uniform number are unknown, and a second init would be refused.
+    // The server talks to us, so it accepted an init whose reply got lost, and no see has
+    // shown where it put us: without the side and uniform number there is no playing.
     failure_ = "the server's reply to our init was lost: it sends to us, but our side and uniform number are unknown";
     finished_ = true;
     return;
   }
   switch (p->kind) {
     case PerceptKind::Init:
+      if (connected_ && init_reply_lost_) {
+        // The reply came after all (late, not lost): it is the truth.
+        if (p->init.side != wm_.our_side() || p->init.unum != wm_.self().unum) ++faults_.init_place_wrong;
+      }
       wm_.update(*p, text);
       wm_.set_identity(p->init.side, p->init.reconnect ? cfg_.reconnect_unum : p->init.unum,
                        cfg_.goalie, cfg_.team);
@@ -140,12 +159,22 @@ void PlayerAgent::on_datagram(std::string_view text, std::vector<std::string>& o
     }
     case PerceptKind::See:
       if (!synch_ && connected_ && p->see.time < wm_.last_sense_body_cycle()) return;  // stale
-      if (!synch_ && connected_ && wm_.last_sense_body_cycle() >= 0 && p->see.time > wm_.cycle()) {
+      if (!synch_ && connected_ && wm_.last_sense_body_cycle() >= 0) {
         // Ahead of its sense_body: most often only reordered on the way; wait a little for it.
-        if (pending_see_) take_see(*pending_see_, out);
-        pending_see_ = std::move(*p);
-        pending_see_ms_ = now_ms_;
-        return;
+        // So too a see of a cycle that a teammate's say started (hear comes first as often as
+        // not under jitter) and that is not decided yet: acting on it now would act on a
+        // predicted self while the sense_body is a few milliseconds away.
+        const bool ahead = p->see.time > wm_.cycle();
+        const bool before_its_sense_body =
+            p->see.time == wm_.cycle() && wm_.last_sense_body_cycle() < p->see.time && !cycle_decided();
+        if (ahead || before_its_sense_body) {
+          if (pending_see_) take_see(*pending_see_, out);
+          pending_see_ = std::move(*p);
+          pending_see_ms_ = now_ms_;
+          // The decision deadline of the see's cycle: cycle_due_ms_ is that of the model's cycle.
+          pending_see_deadline_ms_ = cycle_due_ms_ + (ahead ? std::max(1, wm_.sp().simulator_step) : 0) + cfg_.rt_deadline_ms;
+          return;
+        }
       }
       take_see(*p, out);
       return;
@@ -182,8 +211,7 @@ void PlayerAgent::on_tick(std::int64_t now_ms, std::vector<std::string>& out) {
   const std::int64_t step = std::max(1, wm_.sp().simulator_step);
   // A see that came first waits at least see_wait_ms, and up to the decision deadline of the
   // cycle it belongs to, for its sense_body.
-  if (pending_see_ && now_ms - pending_see_ms_ >= cfg_.see_wait_ms &&
-      now_ms - cycle_due_ms_ >= step + cfg_.rt_deadline_ms) {
+  if (pending_see_ && now_ms - pending_see_ms_ >= cfg_.see_wait_ms && now_ms >= pending_see_deadline_ms_) {
     // Its sense_body is lost (or very late): the see starts the cycle.
     Percept see = std::move(*pending_see_);
     pending_see_.reset();

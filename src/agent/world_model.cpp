@@ -770,8 +770,15 @@ void WorldModel::update_after_commands(const CommandSet& c) {
   note_sent(c);
   last_turn_moment_.reset();
   last_move_.reset();
+  last_dash_power_.reset();
+  last_dash_dir_.reset();
+  last_neck_moment_ = c.turn_neck_moment();
   switch (c.body()) {
     case BodyCommand::Turn: last_turn_moment_ = c.arg1(); break;
+    case BodyCommand::Dash:
+      last_dash_power_ = c.arg1();
+      last_dash_dir_ = c.arg2();
+      break;
     case BodyCommand::Move: last_move_ = Vec2{c.arg1(), c.arg2()}; break;
     case BodyCommand::Kick:
       // The ball leaves with an unknown velocity: let the next see re-estimate it.
@@ -782,6 +789,41 @@ void WorldModel::update_after_commands(const CommandSet& c) {
       break;
     default: break;
   }
+}
+
+std::optional<InitialPlace> initial_place_from_see(const See& see) {
+  const auto& table = landmark_table();
+  for (const Side side : {Side::Left, Side::Right}) {
+    // The global facing of a new player of this side; each flag then gives a position.
+    const double face = side == Side::Left ? 0.0 : 180.0;
+    std::vector<std::pair<Vec2, double>> from;  // position, distance to the flag
+    for (const auto& lm : see.landmarks) {
+      if (lm.close_only) continue;
+      const auto it = table.find(lm.name);
+      if (it == table.end()) continue;
+      from.emplace_back(it->second - Vec2::polar(lm.dist, face + lm.dir), lm.dist);
+    }
+    if (from.size() < 3) continue;
+    Vec2 sum;
+    double wsum = 0.0;
+    for (const auto& [p, d] : from) {
+      const double w = 1.0 / (1.0 + d * d);  // the distance's quantisation grows with it
+      sum += p * w;
+      wsum += w;
+    }
+    const Vec2 mean = sum / wsum;
+    // A wrong facing scatters the flags' positions far beyond their quantisation.
+    const bool consistent = std::all_of(from.begin(), from.end(), [&](const auto& f) {
+      return (f.first - mean).r() <= 1.0 + 0.1 * f.second;
+    });
+    if (!consistent) continue;
+    const double sgn = side == Side::Left ? -1.0 : 1.0;
+    const int unum = static_cast<int>(std::lround(mean.x * sgn / 3.0));
+    if (unum < 1 || unum > 11) continue;
+    if (std::fabs(mean.x - 3.0 * unum * sgn) > 1.2 || std::fabs(mean.y + 37.0) > 1.2) continue;
+    return InitialPlace{side, unum, mean};
+  }
+  return std::nullopt;
 }
 
 }  // namespace gliders::agent

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "gliders/agent/brain.h"
+#include "gliders/agent/skills.h"
 #include "gliders/core/angle.h"
 #include "gliders/agent/world_model.h"
 
@@ -27,15 +28,29 @@ void WorldModel::predict_next_cycle() {
     self_.pos = *last_move_;
     self_.vel = {};
   } else {
+    // The dash sent acts before the step (spec 4.3): without it a chasing player would see
+    // itself lag behind by up to half a metre per predicted cycle.
+    if (last_dash_power_) {
+      const double power = std::clamp(*last_dash_power_, sp_.min_dash_power, sp_.max_dash_power);
+      const double dir = last_dash_dir_.value_or(0.0);
+      const double eff = std::fabs(power) * t.dash_power_rate * self_.effort * dash_dir_rate(sp_, dir);
+      self_.vel += Vec2::polar(power < 0 ? -eff : eff, self_.body + dir);
+      if (self_.vel.r() > t.player_speed_max) self_.vel = self_.vel * (t.player_speed_max / self_.vel.r());
+    }
     self_.pos += self_.vel;
     self_.vel *= t.player_decay;
   }
+  if (last_neck_moment_)
+    self_.neck = std::clamp(self_.neck + *last_neck_moment_, sp_.minneckang, sp_.maxneckang);
   self_.pos_error += 0.05;
   self_.pos_count = std::min(self_.pos_count + 1, kUnknownCount);
   self_.vel_count = std::min(self_.vel_count + 1, kUnknownCount);
   self_.body_count = std::min(self_.body_count + 1, kUnknownCount);
   last_turn_moment_.reset();
   last_move_.reset();
+  last_dash_power_.reset();
+  last_dash_dir_.reset();
+  last_neck_moment_.reset();
   if (self_.catch_ban > 0) --self_.catch_ban;
   update_derived();
 }
@@ -47,16 +62,22 @@ void WorldModel::catch_up_to(int cycle) {
 
 void WorldModel::note_sent(const CommandSet& c) {
   switch (c.body()) {
-    case BodyCommand::Kick: ++sent_.kick; break;
-    case BodyCommand::Dash: ++sent_.dash; break;
-    case BodyCommand::Turn: ++sent_.turn; break;
-    case BodyCommand::Tackle: ++sent_.tackle; break;
-    case BodyCommand::Catch: ++sent_.catch_; break;
-    case BodyCommand::Move: ++sent_.move; break;
+    case BodyCommand::Kick: ++sent_.kick; ++sent_total_.kick; break;
+    case BodyCommand::Dash: ++sent_.dash; ++sent_total_.dash; break;
+    case BodyCommand::Turn: ++sent_.turn; ++sent_total_.turn; break;
+    case BodyCommand::Tackle: ++sent_.tackle; ++sent_total_.tackle; break;
+    case BodyCommand::Catch: ++sent_.catch_; ++sent_total_.catch_; break;
+    case BodyCommand::Move: ++sent_.move; ++sent_total_.move; break;
     case BodyCommand::None: break;
   }
-  if (!c.say_message().empty()) ++sent_.say;
-  if (c.turn_neck_moment()) ++sent_.turn_neck;
+  if (!c.say_message().empty()) {
+    ++sent_.say;
+    ++sent_total_.say;
+  }
+  if (c.turn_neck_moment()) {
+    ++sent_.turn_neck;
+    ++sent_total_.turn_neck;
+  }
 }
 
 void WorldModel::check_lost_commands(const SenseBody& sb) {

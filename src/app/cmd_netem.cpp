@@ -31,7 +31,7 @@ struct NetemArgs {
   double loss_up = -1, loss_down = -1, dup_up = -1, dup_down = -1;
   int delay_up = -1, delay_down = -1, jitter_up = -1, jitter_down = -1;
   std::uint64_t seed = 1;
-  int spare_first = 0;
+  int spare_first = 0, drop_first_up = 0, drop_first_down = 0;
   double duration = 3600, stop_server_at = -1, restart_after = -1, linger = 1.0;
   std::string log, stats, server_out;
   std::vector<std::string> server;
@@ -73,6 +73,12 @@ Run add_netem(CLI::App& app) {
   sub->add_option("--spare-first", a->spare_first,
                   "never drop the first N datagrams of a client in each direction (a reliable init)")
       ->capture_default_str();
+  sub->add_option("--drop-first-up", a->drop_first_up,
+                  "always drop the first N datagrams of each client to the server (a lost init)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
+  sub->add_option("--drop-first-down", a->drop_first_down,
+                  "always drop the first N datagrams of the server to each client (a lost init reply)")
+      ->capture_default_str()->check(CLI::NonNegativeNumber);
   sub->add_option("--duration", a->duration, "stop after this many seconds")->capture_default_str();
   sub->add_option("--log", a->log, "write one line per datagram (time dir client action delay bytes text)");
   sub->add_option("--stats", a->stats, "write the counts as JSON to this file (also printed on stdout)");
@@ -93,6 +99,8 @@ Run add_netem(CLI::App& app) {
                       pick(a->jitter_down, a->jitter));
     cfg.seed = a->seed;
     cfg.spare_first = a->spare_first;
+    cfg.drop_first_up = a->drop_first_up;
+    cfg.drop_first_down = a->drop_first_down;
     cfg.log_path = a->log;
     net::Netem proxy(cfg);
     if (auto r = proxy.bind(); !r) {

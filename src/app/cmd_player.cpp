@@ -31,6 +31,7 @@ struct PlayerArgs {
   std::string debug_dir;
   bool debug_think_time = false;
   double server_timeout = 5.0;
+  int rt_deadline_ms = agent::PlayerConfig{}.rt_deadline_ms;
 };
 }  // namespace
 
@@ -51,12 +52,16 @@ Run add_player(CLI::App& app) {
   sub->add_flag("--debug-think-time", a->debug_think_time, "add the wall-clock think time to each debug line");
   sub->add_option("--server-timeout", a->server_timeout, "exit when the server has been silent this many seconds")
       ->capture_default_str()->check(CLI::Range(0.1, 3600.0));
+  sub->add_option("--rt-deadline", a->rt_deadline_ms,
+                  "real time: act at the latest this many ms after the cycle's sense_body when its see is late")
+      ->capture_default_str()->check(CLI::Range(1, 90));
   return [a]() -> int {
     agent::PlayerConfig cfg;
     cfg.team = a->team;
     cfg.goalie = a->goalie;
     cfg.version = a->version;
     cfg.reconnect_unum = a->reconnect;
+    cfg.rt_deadline_ms = a->rt_deadline_ms;
     if (!a->debug_dir.empty())
       cfg.on_trace = agent::make_debug_file_sink(a->debug_dir, {.think_time = a->debug_think_time});
     agent::PlayerAgent player(cfg, agent::make_base_brain(*agent::team_config(a->policy)));
@@ -74,13 +79,20 @@ Run add_player(CLI::App& app) {
     const auto& s = player.stats();
     const auto& f = player.faults();
     const auto& lost = player.world().lost_commands();
+    const auto& sent = player.world().sent_commands();
     fmt::print(stderr,
                "gliders player {} {}: {} thinks, mean think {:.3f} ms, {} errors, {} warnings; {} cycles predicted, {} "
-               "started from a see, {} late sense_body; lost or late commands: {} kick, {} dash, {} turn, {} say\n",
+               "started from a see, {} late sense_body; lost or late commands: {} kick, {} dash, {} turn, {} say (of {}, {}, "
+               "{}, {} sent)\n",
                a->team, player.world().self().unum, s.thinks,
                s.thinks ? static_cast<double>(s.think_ns_total) / static_cast<double>(s.thinks) / 1e6 : 0.0, s.errors,
-               s.warnings, f.predicted_cycles, f.see_started, f.late_sense_body, lost.kick, lost.dash, lost.turn, lost.say);
+               s.warnings, f.predicted_cycles, f.see_started, f.late_sense_body, lost.kick, lost.dash, lost.turn, lost.say,
+               sent.kick, sent.dash, sent.turn, sent.say);
     for (const auto& e : s.first_errors) fmt::print(stderr, "  {}\n", e);
+    if (player.init_reply_lost())
+      fmt::print(stderr, "gliders player: the reply to our init was lost; played as {} {}, read from where the server put us{}\n",
+                 player.world().our_side() == agent::Side::Left ? 'l' : 'r', player.world().self().unum,
+                 f.init_place_wrong ? " (a late reply said otherwise: taken)" : "");
     if (!player.failure().empty()) {
       fmt::print(stderr, "gliders player: {}\n", player.failure());
       return 1;

@@ -89,7 +89,8 @@ struct Netem::Impl {
       std::lock_guard<std::mutex> lock(stats_mutex);
       DirectionStats& ds = d == Dir::Up ? st.up : st.down;
       ++ds.received;
-      if (lose && seen > cfg.spare_first) {
+      const int drop_first = d == Dir::Up ? cfg.drop_first_up : cfg.drop_first_down;
+      if (seen <= drop_first || (lose && seen > cfg.spare_first)) {
         ++ds.dropped;
         record(d, c.id, "drop", 0, data, n);
         return;

@@ -4,13 +4,18 @@
 #include <gtest/gtest.h>
 #include <poll.h>
 
+#include <algorithm>
 #include <asio.hpp>
+#include <cmath>
 #include <thread>
+
+#include <fmt/format.h>
 
 #include "gliders/agent/brain.h"
 #include "gliders/agent/coach_agent.h"
 #include "gliders/agent/player_agent.h"
 #include "gliders/agent/udp_runner.h"
+#include "gliders/core/angle.h"
 #include "gliders/core/player_type.h"
 
 using namespace gliders;
@@ -213,6 +218,80 @@ TEST(PlayerFaults, ALostInitReplyEndsInsteadOfPlayingBlind) {
   EXPECT_EQ(b.world().self().unum, 7);
 }
 
+// The first see of helios-base's player 2, recorded from rcssserver 19 (fixtures/transcripts),
+// standing where the server put it: (-6, -37), facing 0.
+constexpr const char* kFirstSeeOfLeft2 =
+    "(see 0 ((f c t) 6.7 27 0 0) ((f r t) 58.6 3) ((f r b) 91.8 51) ((f g r b) 73 37) ((g r) 69.4 32) ((f g r t) 66 27) "
+    "((f p r b) 70.8 54) ((f p r c) 55.7 41) ((f p r t) 45.2 22) ((f t 0) 6.3 -18 0 0) ((f t r 10) 16.1 -7 0 0) "
+    "((f t r 20) 26 -4 0 0) ((f t r 30) 36.2 -3) ((f t r 40) 46.1 -2) ((f t r 50) 56.3 -2) ((f b r 40) 89.1 59) "
+    "((f b r 50) 94.6 54) ((f r 0) 73.7 30) ((f r t 10) 68.7 23) ((f r t 20) 66 15) ((f r t 30) 64.1 6) "
+    "((f r b 10) 79 37) ((f r b 20) 85.6 42) ((f r b 30) 92.8 47) ((P) 3 180))";
+
+/// " ((NAME) DIST DIR)": a flag as a see shows it, rounded as the server rounds.
+std::string seen_flag(const std::string& name, double dist, double dir) {
+  return fmt::format(" (({}) {} {})", name, std::round(dist * 10) / 10, std::lround(dir));
+}
+
+TEST(PlayerFaults, ReadsSideAndNumberFromWhereTheServerPutANewPlayer) {
+  auto see = [](const std::string& text) {
+    auto p = parse_percept(text, ServerParams{});
+    EXPECT_TRUE(p && p->kind == PerceptKind::See) << text;
+    return p ? p->see : See{};
+  };
+  const auto left2 = initial_place_from_see(see(kFirstSeeOfLeft2));
+  ASSERT_TRUE(left2);
+  EXPECT_EQ(left2->side, Side::Left);
+  EXPECT_EQ(left2->unum, 2);
+  EXPECT_NEAR(left2->pos.x, -6.0, 0.5);
+  EXPECT_NEAR(left2->pos.y, -37.0, 0.5);
+  // The same place seen by a right-team player: the right team's player 2 stands at (6, -37)
+  // facing 180; its see of each flag is the left one's see of the flag mirrored in x.
+  // Built from the flags' true places, rounded as the server rounds.
+  std::string right = "(see 0";
+  const std::vector<std::pair<std::string, Vec2>> flags = {
+      {"f c t", {0, -34}}, {"f l t", {-52.5, -34}}, {"f t l 10", {-10, -39}}, {"f t l 20", {-20, -39}},
+      {"f p l t", {-36, -20.16}}, {"f g l t", {-52.5, -7.01}}};
+  for (const auto& [name, at] : flags) {
+    const Vec2 rel = at - Vec2{6, -37};
+    const double dir = normalize_deg(rel.th() - 180.0);
+    right += seen_flag(name, rel.r(), dir);
+  }
+  right += ")";
+  const auto right2 = initial_place_from_see(see(right));
+  ASSERT_TRUE(right2) << right;
+  EXPECT_EQ(right2->side, Side::Right);
+  EXPECT_EQ(right2->unum, 2);
+  // A player that has moved (the same player a few cycles later, after its move to (-10, -5)
+  // in the formation) does not fit.
+  std::string moved = "(see 5";
+  for (const auto& [name, at] : flags) {
+    const Vec2 rel = at - Vec2{-10, -5};
+    moved += seen_flag(name, rel.r(), rel.th());
+  }
+  moved += ")";
+  EXPECT_FALSE(initial_place_from_see(see(moved)));
+  EXPECT_FALSE(initial_place_from_see(see("(see 0 ((f c t) 6.7 27 0 0))")));  // too few flags
+}
+
+TEST(PlayerFaults, ALostInitReplyIsRecoveredFromTheFirstSee) {
+  int n = 0;
+  PlayerAgent a(PlayerConfig{}, std::make_unique<TurnBrain>(&n));
+  std::vector<std::string> out;
+  a.on_datagram(sense(0), out);
+  EXPECT_FALSE(a.connected());
+  a.on_datagram(kFirstSeeOfLeft2, out);
+  ASSERT_TRUE(a.connected());
+  EXPECT_TRUE(a.init_reply_lost());
+  EXPECT_EQ(a.world().our_side(), Side::Left);
+  EXPECT_EQ(a.world().self().unum, 2);
+  EXPECT_NE(std::find(out.begin(), out.end(), "(clang (ver 7 8))"), out.end());
+  // A late reply is the truth.
+  a.on_datagram("(init l 3 before_kick_off)", out);
+  EXPECT_EQ(a.world().self().unum, 3);
+  EXPECT_EQ(a.faults().init_place_wrong, 1);
+  EXPECT_FALSE(a.finished());
+}
+
 TEST(PlayerFaults, EndsAfterTheRegulationTimeWhenTheServerFallsSilent) {
   Playing p;
   const int end = p.agent.world().sp().half_time_cycles() * p.agent.world().sp().nr_normal_halfs;
@@ -288,6 +367,13 @@ TEST(CoachFaults, CountsMissedSeeGlobalsAndEndsAfterASilentEnd) {
   c.on_datagram("(see_global 9 ((g l) -52.5 0) ((g r) 52.5 0) ((b) 0 0 0 0))", out);
   EXPECT_EQ(c.missed_see_globals(), 3);
   EXPECT_EQ(c.last_see().time, 9);
+  // A see_global overtaken on the way by a newer one is ignored, not taken back in time.
+  c.on_datagram("(see_global 8 ((g l) -52.5 0) ((g r) 52.5 0) ((b) 10 0 0 0))", out);
+  EXPECT_EQ(c.last_see().time, 9);
+  EXPECT_EQ(c.stale_see_globals(), 1);
+  c.on_datagram("(see_global 10 ((g l) -52.5 0) ((g r) 52.5 0) ((b) 0 0 0 0))", out);
+  EXPECT_EQ(c.missed_see_globals(), 3);
+  EXPECT_EQ(c.last_see().time, 10);
   c.on_tick(5000, out);
   EXPECT_FALSE(c.finished());  // silent, but long before the end
   c.on_datagram("(see_global 6000 ((g l) -52.5 0) ((g r) 52.5 0) ((b) 0 0 0 0))", out);

@@ -13,10 +13,13 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <thread>
 #include <vector>
@@ -31,8 +34,8 @@ namespace {
 
 using e2e::TempDir;
 
-std::vector<std::string> server_args(int port, const fs::path& logs, int half_time) {
-  return {GLIDERS_BIN, "server", "--seed", "5", "--quiet",
+std::vector<std::string> server_args(int port, const fs::path& logs, int half_time, int seed = 5) {
+  return {GLIDERS_BIN, "server", "--seed", std::to_string(seed), "--quiet",
           "server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(port + 1),
           "server::olcoach_port=" + std::to_string(port + 2), "server::auto_mode=true",
           "server::kick_off_wait=20", "server::connect_wait=300",
@@ -41,9 +44,9 @@ std::vector<std::string> server_args(int port, const fs::path& logs, int half_ti
           "server::game_log_dated=false", "server::text_log_dated=false", "server::text_logging=false"};
 }
 
-std::vector<std::string> netem_args(int listen, int server_port, double loss, const fs::path& dir) {
+std::vector<std::string> netem_args(int listen, int server_port, double loss, const fs::path& dir, int seed = 11) {
   return {GLIDERS_BIN, "netem", "--listen", std::to_string(listen), "--server-port", std::to_string(server_port),
-          "--loss", std::to_string(loss), "--delay", "20", "--jitter", "10", "--seed", "11",
+          "--loss", std::to_string(loss), "--delay", "20", "--jitter", "10", "--seed", std::to_string(seed),
           "--spare-first", "3", "--duration", "150", "--stats", (dir / "netem.json").string()};
 }
 
@@ -111,6 +114,7 @@ int session_size(pid_t sid) {
 struct Game {
   double loss = 0;
   bool helios = false;
+  int server_seed = 5, netem_seed = 11;
   pid_t helios_sid = -1;
   double helios_gone_s = -1;  ///< when helios-base's last process ended
   TempDir tmp;
@@ -120,8 +124,10 @@ struct Game {
   double server_end_s = -1;
   std::vector<Client> clients;
 
-  Game(double p, int ports_from, bool with_helios = false)
-      : loss(p), helios(with_helios), tmp("netem-game" + std::to_string(static_cast<int>(p * 100)) + (with_helios ? "h" : "")) {
+  Game(double p, int ports_from, bool with_helios = false, int round = 0)
+      : loss(p), helios(with_helios), server_seed(5 + 10 * round), netem_seed(11 + 10 * round),
+        tmp("netem-game" + std::to_string(static_cast<int>(p * 100)) + (with_helios ? "h" : "") + "-" +
+            std::to_string(round)) {
     server_port = e2e::free_ports(ports_from, 3, false);
     proxy_port = e2e::free_ports(server_port + 3, 3, false);
   }
@@ -137,8 +143,8 @@ struct Game {
   }
   void start(int half_time) {
     fs::create_directories(tmp.path / "logs");
-    server = e2e::start(server_args(server_port, tmp.path / "logs", half_time), tmp.path / "server.out");
-    netem = e2e::start(netem_args(proxy_port, server_port, loss, tmp.path), tmp.path / "netem.out");
+    server = e2e::start(server_args(server_port, tmp.path / "logs", half_time, server_seed), tmp.path / "server.out");
+    netem = e2e::start(netem_args(proxy_port, server_port, loss, tmp.path, netem_seed), tmp.path / "netem.out");
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     if (helios)
       helios_sid = e2e::start({"/bin/sh", kHeliosStart.string(), "-h", "127.0.0.1", "-p", std::to_string(proxy_port), "-t",
@@ -164,12 +170,14 @@ struct Game {
 };
 
 
-/// The three games at p = 0, 0.1, 0.2 at once, waited for (bounded); clients reaped as they end.
-std::vector<std::unique_ptr<Game>> play_three(bool helios, Clock::time_point t0) {
+/// Games at once, one per (loss, round), waited for (bounded); clients reaped as they end. A
+/// round's seeds (server and proxy) differ from another round's.
+std::vector<std::unique_ptr<Game>> play_games(bool helios, Clock::time_point t0,
+                                              const std::vector<std::pair<double, int>>& conditions) {
   const int base = (helios ? 29000 : 26000) + static_cast<int>(getpid() % 200) * 4;
   std::vector<std::unique_ptr<Game>> games;
-  for (double p : {0.0, 0.1, 0.2}) {
-    games.push_back(std::make_unique<Game>(p, base + static_cast<int>(games.size()) * 1000, helios));
+  for (const auto& [p, round] : conditions) {
+    games.push_back(std::make_unique<Game>(p, base + static_cast<int>(games.size()) * 1000, helios, round));
     EXPECT_GT(games.back()->server_port, 0);
     EXPECT_GT(games.back()->proxy_port, 0);
   }
@@ -219,7 +227,7 @@ std::vector<std::unique_ptr<Game>> play_three(bool helios, Clock::time_point t0)
 
 TEST(NetemGames, LossyGamesKeepTheirKicks) {
   const auto t0 = Clock::now();
-  auto games = play_three(false, t0);
+  auto games = play_games(false, t0, {{0.0, 0}, {0.1, 0}, {0.2, 0}});
   std::vector<std::pair<int, int>> kicks;
   for (auto& g : games) {
     SCOPED_TRACE("p = " + std::to_string(g->loss));
@@ -254,7 +262,7 @@ TEST(NetemGames, HeliosBaseUnderTheSameHarness) {
   const char* on = std::getenv("GLIDERS_NETEM_REFERENCE");
   if (!on || std::string(on) != "1") GTEST_SKIP() << "a measurement: set GLIDERS_NETEM_REFERENCE=1 to run it";
   const auto t0 = Clock::now();
-  auto games = play_three(true, t0);
+  auto games = play_games(true, t0, {{0.0, 0}, {0.1, 0}, {0.2, 0}});
   for (auto& g : games) {
     ASSERT_TRUE(g->server_end_s > 0) << "the server did not end in time\n" << e2e::read_text(g->tmp.path / "server.out");
     const auto k = g->kicks();
@@ -267,6 +275,62 @@ TEST(NetemGames, HeliosBaseUnderTheSameHarness) {
                 g->loss, k.first, k.second, g->helios_gone_s < 0 ? -1.0 : g->helios_gone_s - g->server_end_s,
                 e2e::read_text(g->tmp.path / "netem.json").c_str());
   }
+}
+
+// A measurement for docs/benchmarks.md, not part of CI (GLIDERS_NETEM_ROUNDS=N): N rounds, each
+// a game at p = 0 and one at p = 0.2 (20 +- 10 ms), every round with its own server and proxy
+// seeds; GLIDERS_NETEM_AT_ONCE games run at once (default 2: one round); GLIDERS_NETEM_HELIOS=1
+// puts helios-base in LOSSY's place. Prints each game and the ratio of the kicks at 0.2 to 0.
+TEST(NetemGames, KickRatioOverSeveralGames) {
+  const char* rounds_env = std::getenv("GLIDERS_NETEM_ROUNDS");
+  if (!rounds_env) GTEST_SKIP() << "a measurement: set GLIDERS_NETEM_ROUNDS=N to run it";
+  const int rounds = std::max(1, std::atoi(rounds_env));
+  const int at_once = std::getenv("GLIDERS_NETEM_AT_ONCE") ? std::max(1, std::atoi(std::getenv("GLIDERS_NETEM_AT_ONCE"))) : 2;
+  const bool helios = std::getenv("GLIDERS_NETEM_HELIOS") && std::string(std::getenv("GLIDERS_NETEM_HELIOS")) == "1";
+  if (helios && !fs::exists(kHeliosStart)) GTEST_SKIP() << "no reference helios-base at " << kHeliosStart;
+  std::vector<std::pair<double, int>> all;
+  for (int r = 0; r < rounds; ++r)
+    for (double p : {0.0, 0.2}) all.emplace_back(p, r);
+  std::vector<int> k0(rounds, -1), k2(rounds, -1);
+  for (std::size_t i = 0; i < all.size(); i += static_cast<std::size_t>(at_once)) {
+    const std::vector<std::pair<double, int>> batch(all.begin() + static_cast<std::ptrdiff_t>(i),
+                                                    all.begin() + static_cast<std::ptrdiff_t>(std::min(all.size(), i + at_once)));
+    const auto t0 = Clock::now();
+    auto games = play_games(helios, t0, batch);
+    for (std::size_t j = 0; j < games.size(); ++j) {
+      const auto& g = *games[j];
+      ASSERT_TRUE(g.server_end_s > 0) << "the server did not end in time\n" << e2e::read_text(g.tmp.path / "server.out");
+      std::string bad;
+      for (const Client& c : g.clients) {
+        if (c.ended_s < 0) bad += c.label + " (still running); ";
+        else if (c.ended_s - g.server_end_s > 5.0) bad += c.label + " (ended " + std::to_string(c.ended_s - g.server_end_s) + " s after the server); ";
+        else if (!WIFEXITED(c.status) || WEXITSTATUS(c.status) != 0) bad += c.label + " (status " + std::to_string(c.status) + "); ";
+      }
+      EXPECT_EQ(bad, "") << "p = " << g.loss << "\n" << e2e::read_text(g.tmp.path / "lossy.out");
+      const auto k = g.kicks();
+      (batch[j].first == 0.0 ? k0 : k2)[static_cast<std::size_t>(batch[j].second)] = k.first;
+      std::printf("netem round %d (server seed %d, proxy seed %d) p=%.1f: LOSSY kicks %d, DIRECT kicks %d\n", batch[j].second,
+                  g.server_seed, g.netem_seed, g.loss, k.first, k.second);
+      std::fflush(stdout);
+    }
+  }
+  double s0 = 0, s2 = 0, rs = 0, rss = 0, rmin = 1e9, rmax = -1;
+  for (int r = 0; r < rounds; ++r) {
+    ASSERT_GT(k0[static_cast<std::size_t>(r)], 0) << "round " << r;
+    s0 += k0[static_cast<std::size_t>(r)];
+    s2 += k2[static_cast<std::size_t>(r)];
+    const double ratio = static_cast<double>(k2[static_cast<std::size_t>(r)]) / k0[static_cast<std::size_t>(r)];
+    rs += ratio;
+    rss += ratio * ratio;
+    rmin = std::min(rmin, ratio);
+    rmax = std::max(rmax, ratio);
+  }
+  const double mean_ratio = rs / rounds;
+  const double sd = rounds > 1 ? std::sqrt(std::max(0.0, (rss - rs * rs / rounds) / (rounds - 1))) : 0.0;
+  std::printf("netem %s over %d rounds: mean kicks p=0 %.1f, p=0.2 %.1f; ratio of the means %.0f%%; per round mean %.0f%% sd "
+              "%.0f%% min %.0f%% max %.0f%%\n",
+              helios ? "helios-base" : "gliders", rounds, s0 / rounds, s2 / rounds, 100.0 * s2 / s0, 100.0 * mean_ratio,
+              100.0 * sd, 100.0 * rmin, 100.0 * rmax);
 }
 
 TEST(NetemGames, AStoppedAndRestartedServerEndsEveryClient) {
@@ -310,4 +374,73 @@ TEST(NetemGames, AStoppedAndRestartedServerEndsEveryClient) {
   kill(harness, SIGTERM);
   e2e::wait_bounded(harness, std::chrono::seconds(10));
   EXPECT_TRUE(e2e::processes_with(tmp.path.string()).empty()) << "processes of the test still running";
+}
+
+// Issue 17: an init reply that never comes. The proxy drops the first datagram that the server
+// sends each client (its init reply); the server has the player already, so a second init from
+// the same address would be refused. Each player reads its side and number from where the
+// server put it, plays, and no second slot is taken: the left team has 3 players, the right 2,
+// each of them moved from its initial place (its moves were executed).
+TEST(NetemGames, ALostInitReplyIsRecoveredFromWhereTheServerPutThePlayer) {
+  TempDir tmp("netem-init");
+  const int base = 28000 + static_cast<int>(getpid() % 200) * 20;
+  const int server_port = e2e::free_ports(base, 3, false);
+  const int proxy_port = e2e::free_ports(server_port + 3, 3, false);
+  ASSERT_GT(server_port, 0);
+  ASSERT_GT(proxy_port, 0);
+  fs::create_directories(tmp.path / "logs");
+  std::vector<std::string> srv = server_args(server_port, tmp.path / "logs", 3);
+  srv.emplace_back("server::connect_wait=40");  // 4 s: the game starts without the other 17
+  pid_t server = e2e::start(srv, tmp.path / "server.out");
+  std::vector<std::string> netem = {GLIDERS_BIN, "netem", "--listen", std::to_string(proxy_port), "--server-port",
+                                    std::to_string(server_port), "--drop-first-down", "1", "--duration", "60",
+                                    "--stats", (tmp.path / "netem.json").string()};
+  pid_t proxy = e2e::start(netem, tmp.path / "netem.out");
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
+  const auto t0 = Clock::now();
+  std::vector<Client> clients;
+  const std::string p = std::to_string(proxy_port);
+  for (const auto& [team, n] : {std::pair<std::string, int>{"LEFTY", 3}, {"RIGHTY", 2}}) {
+    for (int i = 0; i < n; ++i) {
+      std::vector<std::string> argv = {GLIDERS_BIN, "player", "--team", team, "--port", p, "--policy", "gliders"};
+      if (i == 0) argv.emplace_back("--goalie");
+      clients.push_back({team + " " + std::to_string(i), e2e::start(argv, tmp.path / "clients.out")});
+      std::this_thread::sleep_for(std::chrono::milliseconds(200));
+    }
+  }
+  const int st = e2e::wait_bounded(server, std::chrono::seconds(40));
+  const auto limit = Clock::now() + std::chrono::seconds(7);
+  while (!reap_clients(clients, t0) && Clock::now() < limit) std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  kill(proxy, SIGTERM);
+  e2e::wait_bounded(proxy, std::chrono::seconds(10));
+  const std::string out = e2e::read_text(tmp.path / "clients.out");
+  ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << e2e::read_text(tmp.path / "server.out");
+  for (Client& c : clients) {
+    EXPECT_GE(c.ended_s, 0) << c.label << " did not exit\n" << out;
+    if (c.ended_s < 0) {
+      e2e::stop(c.pid);
+      continue;
+    }
+    EXPECT_TRUE(WIFEXITED(c.status) && WEXITSTATUS(c.status) == 0) << c.label << "\n" << out;
+  }
+  int recovered = 0;
+  for (std::size_t at = out.find("the reply to our init was lost; played as"); at != std::string::npos;
+       at = out.find("the reply to our init was lost; played as", at + 1))
+    ++recovered;
+  EXPECT_EQ(recovered, 5) << out;
+  EXPECT_NE(e2e::read_text(tmp.path / "netem.json").find("\"dropped\":5"), std::string::npos)
+      << e2e::read_text(tmp.path / "netem.json");
+  std::optional<gliders::log::Game> game;
+  for (const auto& e : fs::directory_iterator(tmp.path / "logs"))
+    if (e.path().extension() == ".rcg") game = gliders::log::read_rcg(e.path().string()).value();
+  ASSERT_TRUE(game && !game->frames.empty());
+  int left = 0, right = 0;
+  for (const auto& pl : game->frames.back().players) {
+    if (pl.state == 0) continue;
+    (pl.side == 'l' ? left : right) += 1;
+    const double home_x = -3.0 * pl.unum * (pl.side == 'l' ? 1.0 : -1.0);
+    EXPECT_GT(std::hypot(pl.x - home_x, pl.y + 37.0), 3.0) << pl.side << pl.unum << " never left its initial place";
+  }
+  EXPECT_EQ(left, 3);
+  EXPECT_EQ(right, 2);
 }

@@ -204,6 +204,24 @@ TEST(Netem, SparesTheFirstDatagramsOfEachClient) {
   EXPECT_EQ(proxy.stats().up.dropped, 38);
 }
 
+TEST(Netem, DropsTheFirstDatagramsOfEachClientInOneDirection) {
+  EchoServer server;
+  NetemConfig cfg;
+  cfg.drop_first_down = 2;  // no loss otherwise: only the first two replies of each client go
+  Proxy proxy(cfg, server.port());
+  EXPECT_EQ(exchange(proxy.endpoint(), 10), 8);
+  EXPECT_EQ(exchange(proxy.endpoint(), 10), 8);  // per client
+  EXPECT_EQ(server.total(), 20);
+  EXPECT_EQ(proxy.stats().down.dropped, 4);
+  EXPECT_EQ(proxy.stats().up.dropped, 0);
+  NetemConfig up;
+  up.drop_first_up = 1;  // a lost init: the server never hears the first datagram
+  Proxy proxy_up(up, server.port());
+  EXPECT_EQ(exchange(proxy_up.endpoint(), 5), 4);
+  EXPECT_EQ(server.total(), 24);
+  EXPECT_EQ(proxy_up.stats().up.dropped, 1);
+}
+
 TEST(Netem, DuplicatesWithinTheBinomialBound) {
   constexpr int kN = 1000;
   EchoServer server;

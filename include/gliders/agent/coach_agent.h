@@ -57,6 +57,8 @@ class CoachAgent : public Client {
   bool ended_without_time_over() const { return ended_silently_; }
   /// see_global cycles that never arrived (real time).
   int missed_see_globals() const { return missed_see_; }
+  /// see_globals older than one already taken (reordered), ignored.
+  int stale_see_globals() const { return stale_see_; }
 
   const std::string& team_name() const { return cfg_.team; }
   bool connected() const { return connected_; }
@@ -87,7 +89,7 @@ class CoachAgent : public Client {
   std::string sent_opponent_types_ = encode_opponent_types(std::array<int, 12>{-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1});
   int type_messages_ = 0;
   std::array<int, 12> chosen_{};
-  int see_since_assign_ = 0, resend_rounds_ = 0, resent_ = 0, missed_see_ = 0, stood_ = 0;
+  int see_since_assign_ = 0, resend_rounds_ = 0, resent_ = 0, missed_see_ = 0, stale_see_ = 0, stood_ = 0;
   std::int64_t now_ms_ = 0, last_rx_ms_ = -1;
   bool ended_silently_ = false;
   void tell_opponent_types(std::vector<std::string>& out);

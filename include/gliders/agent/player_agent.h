@@ -43,7 +43,8 @@ struct PlayerConfig {
   int see_wait_ms = 20;
   int rt_max_predicted = 5;    ///< real-time: predicted cycles in a row at most
   int end_silence_ms = 1000;   ///< after the regulation time: silence that ends the game
-  int init_lost_after = 30;    ///< datagrams without an init reply: the reply was lost
+  /// datagrams without an init reply and without a see that shows who we are: give up
+  int init_lost_after = 60;
   /// Debug stream (agent/debug_stream.h): called after each think() whose trace is of the
   /// current cycle. Empty = off, no cost.
   std::function<void(const DecisionTrace&, const WorldModel&)> on_trace;
@@ -67,6 +68,7 @@ struct FaultStats {
   std::int64_t see_started = 0;       ///< cycles started from a see (sense_body missing or late)
   std::int64_t late_sense_body = 0;   ///< sense_bodys that came after their cycle was predicted
   std::int64_t skipped_cycles = 0;    ///< cycles with no decision at all
+  std::int64_t init_place_wrong = 0;  ///< a late init reply contradicted the identity read from the initial place
 };
 
 class PlayerAgent : public Client {
@@ -87,6 +89,8 @@ class PlayerAgent : public Client {
   const FaultStats& faults() const { return faults_; }
   /// Why the agent stopped when it could not play (refused or lost init), else empty.
   const std::string& failure() const { return failure_; }
+  /// The init reply was lost: side and uniform number were read from where the server put us.
+  bool init_reply_lost() const { return init_reply_lost_; }
   /// The game ended without a time_over (lost): the regulation time was over and the server silent.
   bool ended_without_time_over() const { return ended_silently_; }
 
@@ -108,6 +112,7 @@ class PlayerAgent : public Client {
   FaultStats faults_;
   std::string failure_;
   bool ended_silently_ = false;
+  bool init_reply_lost_ = false;
   std::int64_t last_rx_ms_ = 0;
   std::int64_t cycle_due_ms_ = -1;   ///< when the current cycle's sense_body came (or was due)
   int predicted_in_row_ = 0;
@@ -122,6 +127,7 @@ class PlayerAgent : public Client {
   void take_see(const Percept& p, std::vector<std::string>& out);
   std::optional<Percept> pending_see_;  ///< a see that came before its sense_body (reordered)
   std::int64_t pending_see_ms_ = 0;
+  std::int64_t pending_see_deadline_ms_ = 0;  ///< the pending see's cycle's decision deadline
   int say_phase_ = 0;
 };
 

@@ -151,6 +151,18 @@ struct GameTime {
 };
 
 // ------------------------------------------------------------------------------------------
+/// Who a player is, read from where the server put it (a lost init reply, faults).
+struct InitialPlace {
+  Side side = Side::Left;
+  int unum = 0;
+  Vec2 pos;  ///< the position found, global (left team's) frame
+};
+/// A player that has not moved since it connected stands where rcssserver places a new player:
+/// (-3 unum side, -37), facing 0 (left) or 180 degrees (right), neck 0 (spec 3.6). From a see
+/// of such a player the side and the uniform number follow; nullopt when the see does not fit
+/// that place (too few flags, or the player has moved).
+std::optional<InitialPlace> initial_place_from_see(const See& see);
+
 class WorldModel {
  public:
   WorldModel();
@@ -231,6 +243,8 @@ class WorldModel {
   /// (at most 10 cycles; nothing when `cycle` is not ahead).
   void catch_up_to(int cycle);
   const LostCommands& lost_commands() const { return lost_; }
+  /// Every command sent (counted as lost_commands() counts), for the share that was lost.
+  const LostCommands& sent_commands() const { return sent_total_; }
   /// Real time only: play modes inferred because their referee message was evidently lost: a
   /// kick-off whose clock runs, a set play whose ball is seen moving fast, a stoppage whose
   /// clock runs again. A referee message that does arrive always wins.
@@ -283,6 +297,7 @@ class WorldModel {
   std::optional<Vec2> last_move_;
   std::optional<std::pair<double, double>> last_kick_;
   double last_turn_neck_ = 0.0;
+  std::optional<double> last_neck_moment_;  ///< the turn_neck sent this cycle (for a prediction)
 
   // faults: commands sent since the last sense_body, and the self state before a prediction
   struct SentSince {
@@ -290,6 +305,7 @@ class WorldModel {
     int ball_vel_count = kUnknownCount;  ///< the ball's vel_count before our last kick
   } sent_;
   LostCommands lost_;
+  LostCommands sent_total_;
   int inferred_modes_ = 0;
   int mode_cycle_ = 0;  ///< the cycle in which the current play mode began
   int predicted_time_ = -1;

@@ -44,6 +44,10 @@ struct NetemConfig {
   /// (they are delayed as the others): a reliable handshake (init and its reply) before a
   /// lossy game.
   int spare_first = 0;
+  /// The first `drop_first_up` / `drop_first_down` datagrams of each client in that direction
+  /// are always dropped (before spare_first applies): a lost init, or a lost init reply.
+  int drop_first_up = 0;
+  int drop_first_down = 0;
   /// Optional event log: one line per datagram, "T_MS DIR CLIENT ACTION DELAY_MS BYTES TEXT"
   /// (DIR up/down, ACTION pass/drop/dup, TEXT the first 40 characters).
   std::string log_path;
