@@ -114,6 +114,9 @@ void PlayerAgent::on_datagram(std::string_view text, std::vector<std::string>& o
         ++faults_.late_sense_body;  // older than one we have: stale
         return;
       }
+      // The server's clock stands (before a kick-off, in a stoppage, after the end): counted
+      // from the sense_bodys themselves, as our predictions would move the model's clock on.
+      stood_sense_bodys_ = connected_ && p->sense_body.time == wm_.last_sense_body_cycle() ? stood_sense_bodys_ + 1 : 0;
       const bool late = wm_.predicted_cycle() && p->sense_body.time <= wm_.cycle();
       const int predicted_to = wm_.cycle();
       wm_.update(*p, text);
@@ -146,7 +149,7 @@ void PlayerAgent::on_datagram(std::string_view text, std::vector<std::string>& o
         // extra time the referee says before_kick_off.
         const ServerParams& sp = wm_.sp();
         const PlayModeType m = wm_.game_mode().type;
-        if (!synch_ && wm_.cycle() >= sp.half_time_cycles() * sp.nr_normal_halfs && wm_.time().stopped >= 10 &&
+        if (!synch_ && wm_.last_sense_body_cycle() >= sp.half_time_cycles() * sp.nr_normal_halfs && stood_sense_bodys_ >= 10 &&
             (m == PlayModeType::PlayOn || m == PlayModeType::TimeOver)) {
           ended_silently_ = true;
           finished_ = true;
@@ -228,7 +231,7 @@ void PlayerAgent::on_tick(std::int64_t now_ms, std::vector<std::string>& out) {
   }
   if (!cycle_decided() && now_ms - cycle_due_ms_ >= cfg_.rt_deadline_ms) decide(out, false);
   if (wm_.game_mode().is_play_on() && now_ms - cycle_due_ms_ >= step + cfg_.rt_late_ms &&
-      predicted_in_row_ < cfg_.rt_max_predicted) {
+      predicted_in_row_ < cfg_.rt_max_predicted && stood_sense_bodys_ == 0) {
     // No message of the next cycle yet: act on the prediction, as the server will not wait.
     wm_.predict_next_cycle();
     cycle_due_ms_ += step;

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "gliders/agent/brain.h"
+#include "gliders/agent/skills.h"
 #include "gliders/core/angle.h"
 
 namespace gliders::agent {
@@ -781,10 +782,27 @@ void WorldModel::update_after_commands(const CommandSet& c) {
       break;
     case BodyCommand::Move: last_move_ = Vec2{c.arg1(), c.arg2()}; break;
     case BodyCommand::Kick:
-      // The ball leaves with an unknown velocity: let the next see re-estimate it.
       if (self_.kickable) {
         sent_.ball_vel_count = ball_.vel_count;
-        ball_.vel_count = kUnknownCount;
+        sent_.ball_pos = ball_.pos;
+        sent_.ball_vel = ball_.vel;
+        if (!sp_.synch_mode && ball_.vel_count < kUnknownCount) {
+          // Real time: the see that would re-estimate the ball may be lost, and acting on a
+          // ball believed to lie still after our own kick chases a ghost. Carry the kick's
+          // expected effect (spec 4.6, without the noise); the next see corrects it.
+          const PlayerType& t = self_type();
+          const double power = std::clamp(c.arg1(), sp_.minpower, sp_.maxpower);
+          const double dir = std::clamp(c.arg2(), sp_.minmoment, sp_.maxmoment);
+          Vec2 accel = Vec2::polar(power * kick_rate(t, sp_, self_.pos, self_.body, ball_.pos), self_.body + dir);
+          if (accel.r() > sp_.ball_accel_max) accel = accel * (sp_.ball_accel_max / accel.r());
+          ball_.vel += accel;
+          if (ball_.vel.r() > sp_.ball_speed_max) ball_.vel = ball_.vel * (sp_.ball_speed_max / ball_.vel.r());
+          ball_.vel_count = 1;
+          sent_.ball_vel_estimated = true;
+        } else {
+          // The ball leaves with an unknown velocity: let the next see re-estimate it.
+          ball_.vel_count = kUnknownCount;
+        }
       }
       break;
     default: break;

@@ -98,6 +98,13 @@ void WorldModel::check_lost_commands(const SenseBody& sb) {
   if (!sp_.synch_mode && lost_kicks > 0 && sent_.kick == lost_kicks && ball_.vel_count >= kUnknownCount &&
       sent_.ball_vel_count < kUnknownCount)
     ball_.vel_count = std::min(sent_.ball_vel_count + 1, kUnknownCount - 1);
+  // The kick's expected effect was carried (real time) but the kick was not executed: the
+  // ball went on as before it, unless a see has placed it since.
+  if (!sp_.synch_mode && lost_kicks > 0 && sent_.kick == lost_kicks && sent_.ball_vel_estimated && ball_.seen_pos_count > 0) {
+    ball_.pos = sent_.ball_pos + sent_.ball_vel;
+    ball_.vel = sent_.ball_vel * sp_.ball_decay;
+    ball_.vel_count = std::min(sent_.ball_vel_count + 1, kUnknownCount - 1);
+  }
   sent_ = SentSince{};
 }
 

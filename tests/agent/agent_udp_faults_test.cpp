@@ -349,6 +349,16 @@ TEST(PlayerFaults, EndsWhenTheClockStandsAfterTheRegulationTime) {
   p.agent.on_datagram(sense(end), p.out);
   EXPECT_TRUE(p.agent.finished());
   EXPECT_TRUE(p.agent.ended_without_time_over());
+  // Sense_bodys lost at the end: the gaps would predict cycles past the end (the model's clock
+  // running on), but the standing clock of the sense_bodys that come still ends the game.
+  Playing r;
+  std::int64_t t = 1100;
+  for (int i = 0; i < 11 && !r.agent.finished(); ++i, t += 250) {
+    for (std::int64_t k = t; k < t + 250; k += 10) r.agent.on_tick(k, r.out);  // 250 ms: one lost
+    r.agent.on_datagram(sense(end), r.out);
+  }
+  EXPECT_TRUE(r.agent.finished());
+  EXPECT_TRUE(r.agent.ended_without_time_over());
   // Before an extra time the referee says before_kick_off: the clock stands, the game goes on.
   Playing q;
   q.agent.on_datagram("(hear " + std::to_string(end) + " referee before_kick_off)", q.out);

@@ -187,6 +187,8 @@ std::vector<std::unique_ptr<Game>> play_games(bool helios, Clock::time_point t0,
   for (;;) {
     bool running = false;
     for (auto& g : games) {
+      // Clients are reaped (their end time taken) also after their own server has ended.
+      reap_clients(g->clients, t0);
       if (g->server < 0) continue;
       int st = 0;
       if (::waitpid(g->server, &st, WNOHANG) == g->server) {
@@ -196,7 +198,6 @@ std::vector<std::unique_ptr<Game>> play_games(bool helios, Clock::time_point t0,
       } else {
         running = true;
       }
-      reap_clients(g->clients, t0);
     }
     if (!running || Clock::now() > limit) break;
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

@@ -14,7 +14,7 @@
 // It finishes after time_over (saying bye), after a fatal init error (failure() says why),
 // after (bye), or when time_over was evidently lost: within 3 cycles of the regulation end the
 // server has been silent for `end_silence_ms`, or after it the clock stood for 10 sense_bodys
-// with play believed on.
+// with play believed on. No cycle is predicted while the sense_bodys show the clock standing.
 // Faults are counted in FaultStats (also the world model's lost_commands()).
 #include <cstdint>
 #include <functional>
@@ -116,6 +116,7 @@ class PlayerAgent : public Client {
   std::int64_t last_rx_ms_ = 0;
   std::int64_t cycle_due_ms_ = -1;   ///< when the current cycle's sense_body came (or was due)
   int predicted_in_row_ = 0;
+  int stood_sense_bodys_ = 0;  ///< sense_bodys in a row whose time did not advance
   int datagrams_before_init_ = 0;
   GameTime decided_time_{-1, 0};
   bool decided_any_ = false;

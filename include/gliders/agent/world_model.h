@@ -303,6 +303,8 @@ class WorldModel {
   struct SentSince {
     int kick = 0, dash = 0, turn = 0, tackle = 0, catch_ = 0, move = 0, say = 0, turn_neck = 0;
     int ball_vel_count = kUnknownCount;  ///< the ball's vel_count before our last kick
+    Vec2 ball_pos, ball_vel;              ///< the ball before our last kick
+    bool ball_vel_estimated = false;      ///< the kick's effect was added to the ball (real time)
   } sent_;
   LostCommands lost_;
   LostCommands sent_total_;
