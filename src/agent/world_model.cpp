@@ -811,9 +811,9 @@ void WorldModel::update_after_commands(const CommandSet& c) {
 
 std::optional<InitialPlace> initial_place_from_see(const See& see) {
   const auto& table = landmark_table();
-  for (const Side side : {Side::Left, Side::Right}) {
-    // The global facing of a new player of this side; each flag then gives a position.
-    const double face = side == Side::Left ? 0.0 : 180.0;
+  // The facing of a new player: the spec says 0 (left) or 180 degrees (right); rcssserver 19
+  // faces a new right-team player towards +x as well (recorded). Try both.
+  for (const double face : {0.0, 180.0}) {
     std::vector<std::pair<Vec2, double>> from;  // position, distance to the flag
     for (const auto& lm : see.landmarks) {
       if (lm.close_only) continue;
@@ -835,10 +835,10 @@ std::optional<InitialPlace> initial_place_from_see(const See& see) {
       return (f.first - mean).r() <= 1.0 + 0.1 * f.second;
     });
     if (!consistent) continue;
-    const double sgn = side == Side::Left ? -1.0 : 1.0;
-    const int unum = static_cast<int>(std::lround(mean.x * sgn / 3.0));
+    const Side side = mean.x < 0.0 ? Side::Left : Side::Right;
+    const int unum = static_cast<int>(std::lround(std::fabs(mean.x) / 3.0));
     if (unum < 1 || unum > 11) continue;
-    if (std::fabs(mean.x - 3.0 * unum * sgn) > 1.2 || std::fabs(mean.y + 37.0) > 1.2) continue;
+    if (std::fabs(std::fabs(mean.x) - 3.0 * unum) > 1.2 || std::fabs(mean.y + 37.0) > 1.2) continue;
     return InitialPlace{side, unum, mean};
   }
   return std::nullopt;

@@ -261,6 +261,16 @@ TEST(PlayerFaults, ReadsSideAndNumberFromWhereTheServerPutANewPlayer) {
   ASSERT_TRUE(right2) << right;
   EXPECT_EQ(right2->side, Side::Right);
   EXPECT_EQ(right2->unum, 2);
+  // Recorded from rcssserver 19 (a raw client): the right team's player 1 at (3, -37) faces +x.
+  const auto right1 = initial_place_from_see(see(
+      "(see 0 ((f r t) 49.4 3) ((f r b) 86.5 55) ((f g r b) 66 42) ((g r) 61.6 37) ((f g r t) 58 31) "
+      "((f p r c) 49.4 48) ((f p r t) 37 27) ((f t r 10) 7.3 -16 0 0) ((f t r 20) 17.1 -7 0 0) "
+      "((f t r 30) 27.1 -4 0 0) ((f t r 40) 37 -3 0 0) ((f t r 50) 47 -2) ((f b r 50) 89.1 58) ((f r 0) 66 34) "
+      "((f r t 10) 60.9 26) ((f r t 20) 56.8 17) ((f r t 30) 55.1 7) ((f r b 10) 72.2 41) ((f r b 20) 79 46) "
+      "((f r b 30) 86.5 51))"));
+  ASSERT_TRUE(right1);
+  EXPECT_EQ(right1->side, Side::Right);
+  EXPECT_EQ(right1->unum, 1);
   // A player that has moved (the same player a few cycles later, after its move to (-10, -5)
   // in the formation) does not fit.
   std::string moved = "(see 5";

@@ -3,8 +3,11 @@
 // the proxy, team DIRECT directly. Every process is started, waited for (bounded) and stopped
 // by PID.
 //  - LossyGamesKeepTheirKicks: three 600-cycle games at once, the proxy at p = 0, 0.1 and 0.2
-//    in both directions with 20 +- 10 ms of delay; at p = 0.2 LOSSY makes >= 70% of its kicks
-//    at p = 0; no client crashes or hangs, each exits within 5 s of its server's end.
+//    in both directions with 20 +- 10 ms of delay; at p = 0.2 LOSSY keeps >= 35% of its kicks
+//    at p = 0 in one game (the >= 70% of the issue is a mean: KickRatioOverSeveralGames); no
+//    client crashes or hangs, each exits within 5 s of its server's end.
+//  - KickRatioOverSeveralGames (a measurement, GLIDERS_NETEM_ROUNDS=N): N rounds of p = 0 / 0.2.
+//  - ALostInitReplyIsRecoveredFromWhereTheServerPutThePlayer: every init reply dropped.
 //  - AStoppedAndRestartedServerEndsEveryClient: the proxy stops the server mid-game and starts
 //    it again a second later: every client of both teams exits (code 3, "server went silent")
 //    within its 5 s timeout, none reconnects, nothing is left running.
@@ -25,6 +28,7 @@
 #include <vector>
 
 #include "e2e_support.h"
+#include "reference_support.h"
 #include "gliders/log/rcg.h"
 
 namespace fs = std::filesystem;
@@ -247,12 +251,12 @@ TEST(NetemGames, LossyGamesKeepTheirKicks) {
   }
   ASSERT_EQ(kicks.size(), 3u);
   ASSERT_GT(kicks[0].first, 0);
-  // Issue #17 asks for >= 70% (measured 103% in one run, 40% in another: docs/benchmarks.md).
-  // One 600-cycle game has 20-50 kicks and the count varies by a factor of two between runs of
-  // the same code, so a single game can only guard against a collapse: helios-base under the
-  // same harness keeps 2%, our team before the fault handling 30%. The criterion itself is
-  // measured over several games.
-  EXPECT_GE(kicks[2].first, 0.2 * kicks[0].first) << "LOSSY kicks at p = 0.2 against p = 0";
+  // Issue #17 asks for >= 70% on average: over 14 rounds (KickRatioOverSeveralGames,
+  // docs/benchmarks.md) the ratio of the mean kicks is 72%, but one round's ratio spreads from
+  // 40% to 144% (sd 26-42%), so one game cannot show 70%. The guard sits below every measured
+  // round (lowest 40%) and above what a collapse gives: our team before the fault handling 30%,
+  // helios-base under the same harness 2%.
+  EXPECT_GE(kicks[2].first, 0.35 * kicks[0].first) << "LOSSY kicks at p = 0.2 against p = 0";
   EXPECT_GT(kicks[1].first, 0);
 }
 
@@ -289,8 +293,10 @@ TEST(NetemGames, KickRatioOverSeveralGames) {
   const int at_once = std::getenv("GLIDERS_NETEM_AT_ONCE") ? std::max(1, std::atoi(std::getenv("GLIDERS_NETEM_AT_ONCE"))) : 2;
   const bool helios = std::getenv("GLIDERS_NETEM_HELIOS") && std::string(std::getenv("GLIDERS_NETEM_HELIOS")) == "1";
   if (helios && !fs::exists(kHeliosStart)) GTEST_SKIP() << "no reference helios-base at " << kHeliosStart;
+  // GLIDERS_NETEM_FIRST_ROUND=F: rounds F..F+N-1 (their seeds), to add rounds to a measurement.
+  const int first = std::getenv("GLIDERS_NETEM_FIRST_ROUND") ? std::max(0, std::atoi(std::getenv("GLIDERS_NETEM_FIRST_ROUND"))) : 0;
   std::vector<std::pair<double, int>> all;
-  for (int r = 0; r < rounds; ++r)
+  for (int r = first; r < first + rounds; ++r)
     for (double p : {0.0, 0.2}) all.emplace_back(p, r);
   std::vector<int> k0(rounds, -1), k2(rounds, -1);
   for (std::size_t i = 0; i < all.size(); i += static_cast<std::size_t>(at_once)) {
@@ -309,7 +315,7 @@ TEST(NetemGames, KickRatioOverSeveralGames) {
       }
       EXPECT_EQ(bad, "") << "p = " << g.loss << "\n" << e2e::read_text(g.tmp.path / "lossy.out");
       const auto k = g.kicks();
-      (batch[j].first == 0.0 ? k0 : k2)[static_cast<std::size_t>(batch[j].second)] = k.first;
+      (batch[j].first == 0.0 ? k0 : k2)[static_cast<std::size_t>(batch[j].second - first)] = k.first;
       std::printf("netem round %d (server seed %d, proxy seed %d) p=%.1f: LOSSY kicks %d, DIRECT kicks %d\n", batch[j].second,
                   g.server_seed, g.netem_seed, g.loss, k.first, k.second);
       std::fflush(stdout);
@@ -382,17 +388,16 @@ TEST(NetemGames, AStoppedAndRestartedServerEndsEveryClient) {
 // the same address would be refused. Each player reads its side and number from where the
 // server put it, plays, and no second slot is taken: the left team has 3 players, the right 2,
 // each of them moved from its initial place (its moves were executed).
-TEST(NetemGames, ALostInitReplyIsRecoveredFromWhereTheServerPutThePlayer) {
-  TempDir tmp("netem-init");
-  const int base = 28000 + static_cast<int>(getpid() % 200) * 20;
-  const int server_port = e2e::free_ports(base, 3, false);
-  const int proxy_port = e2e::free_ports(server_port + 3, 3, false);
-  ASSERT_GT(server_port, 0);
-  ASSERT_GT(proxy_port, 0);
-  fs::create_directories(tmp.path / "logs");
-  std::vector<std::string> srv = server_args(server_port, tmp.path / "logs", 3);
-  srv.emplace_back("server::connect_wait=40");  // 4 s: the game starts without the other 17
-  pid_t server = e2e::start(srv, tmp.path / "server.out");
+namespace {
+/// Five players (3 LEFTY, 2 RIGHTY) through a proxy that drops every client's first datagram
+/// from the server (its init reply), against the server that `server_cmd` starts on
+/// `server_port`: each reads its side and number from where the server put it, plays, and no
+/// second slot is taken: the left team has 3 players, the right 2, each moved from its
+/// initial place (its moves were executed).
+void play_with_lost_init_replies(const TempDir& tmp, const std::vector<std::string>& server_cmd, int server_port,
+                                 int proxy_port) {
+  e2e::Session server(e2e::start(server_cmd, tmp.path / "server.out", true));
+  ASSERT_TRUE(e2e::wait_udp_bound(server_port, std::chrono::seconds(15))) << e2e::read_text(tmp.path / "server.out");
   std::vector<std::string> netem = {GLIDERS_BIN, "netem", "--listen", std::to_string(proxy_port), "--server-port",
                                     std::to_string(server_port), "--drop-first-down", "1", "--duration", "60",
                                     "--stats", (tmp.path / "netem.json").string()};
@@ -409,7 +414,8 @@ TEST(NetemGames, ALostInitReplyIsRecoveredFromWhereTheServerPutThePlayer) {
       std::this_thread::sleep_for(std::chrono::milliseconds(200));
     }
   }
-  const int st = e2e::wait_bounded(server, std::chrono::seconds(40));
+  const int st = e2e::wait_bounded(server.pid, std::chrono::seconds(40));
+  server.pid = -1;
   const auto limit = Clock::now() + std::chrono::seconds(7);
   while (!reap_clients(clients, t0) && Clock::now() < limit) std::this_thread::sleep_for(std::chrono::milliseconds(20));
   kill(proxy, SIGTERM);
@@ -444,4 +450,47 @@ TEST(NetemGames, ALostInitReplyIsRecoveredFromWhereTheServerPutThePlayer) {
   }
   EXPECT_EQ(left, 3);
   EXPECT_EQ(right, 2);
+}
+
+/// Two free port blocks of 3: the server's and the proxy's.
+std::pair<int, int> two_blocks(int from) {
+  const int server_port = e2e::free_ports(from + static_cast<int>(getpid() % 200) * 20, 3, false);
+  return {server_port, server_port > 0 ? e2e::free_ports(server_port + 3, 3, false) : -1};
+}
+}  // namespace
+
+// Issue 17: an init reply that never comes, on our server.
+TEST(NetemGames, ALostInitReplyIsRecoveredFromWhereTheServerPutThePlayer) {
+  TempDir tmp("netem-init");
+  const auto [server_port, proxy_port] = two_blocks(28000);
+  ASSERT_GT(proxy_port, 0);
+  fs::create_directories(tmp.path / "logs");
+  std::vector<std::string> srv = server_args(server_port, tmp.path / "logs", 3);
+  srv.emplace_back("server::connect_wait=40");  // 4 s: the game starts without the other 17
+  play_with_lost_init_replies(tmp, srv, server_port, proxy_port);
+}
+
+// The same on the real rcssserver 19 (skipped where ../shared/reference is absent): it places
+// a new player as ours does, and refuses a second init from a known address.
+TEST(NetemGames, ALostInitReplyIsRecoveredOnTheRealServer) {
+  std::string why;
+  const auto ref = e2e::reference_dir(why);
+  if (!ref) GTEST_SKIP() << why;
+  TempDir tmp("netem-init-real");
+  const auto view = e2e::reference_view(*ref, tmp.path / "ref", why);
+  ASSERT_TRUE(view) << why;
+  const auto [server_port, proxy_port] = two_blocks(33000);
+  ASSERT_GT(proxy_port, 0);
+  fs::create_directories(tmp.path / "logs");
+  const std::string logs = (tmp.path / "logs").string();
+  play_with_lost_init_replies(tmp,
+                              {"/bin/sh", (*view / "rcssserver").string(), "server::port=" + std::to_string(server_port),
+                               "server::coach_port=" + std::to_string(server_port + 1),
+                               "server::olcoach_port=" + std::to_string(server_port + 2), "server::auto_mode=true",
+                               "server::connect_wait=40", "server::kick_off_wait=20", "server::half_time=3",
+                               "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false",
+                               "server::game_log_dir=" + logs, "server::text_log_dir=" + logs,
+                               "server::game_log_dated=false", "server::text_log_dated=false",
+                               "server::text_logging=false"},
+                              server_port, proxy_port);
 }

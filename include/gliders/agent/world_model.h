@@ -158,7 +158,8 @@ struct InitialPlace {
   Vec2 pos;  ///< the position found, global (left team's) frame
 };
 /// A player that has not moved since it connected stands where rcssserver places a new player:
-/// (-3 unum side, -37), facing 0 (left) or 180 degrees (right), neck 0 (spec 3.6). From a see
+/// (-3 unum side, -37), neck 0, facing 0 or 180 degrees (spec 3.6; rcssserver 19 faces right-team
+/// players towards +x too). From a see
 /// of such a player the side and the uniform number follow; nullopt when the see does not fit
 /// that place (too few flags, or the player has moved).
 std::optional<InitialPlace> initial_place_from_see(const See& see);
