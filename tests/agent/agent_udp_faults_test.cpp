@@ -154,6 +154,31 @@ TEST(PlayerFaults, ASeeOvertakingItsSenseBodyIsTakenAfterIt) {
   EXPECT_EQ(p.thinks, 2);  // at the see, right after the sense_body
 }
 
+TEST(PlayerFaults, ASeeOfACycleThatAHearStartedWaitsForItsSenseBody) {
+  Playing p;
+  p.agent.on_tick(1105, p.out);
+  p.agent.on_datagram("(hear 2 30 our 3 \"hello\")", p.out);  // a teammate's say, first under jitter
+  EXPECT_EQ(p.agent.world().cycle(), 2);
+  EXPECT_TRUE(p.agent.world().predicted_cycle());
+  p.agent.on_tick(1110, p.out);
+  p.agent.on_datagram("(see 2 ((f c) 10 0) ((l r) 40 10))", p.out);
+  EXPECT_EQ(p.thinks, 1);  // not on a predicted self
+  p.agent.on_tick(1120, p.out);
+  p.agent.on_datagram(sense(2, 1), p.out);
+  EXPECT_EQ(p.thinks, 2);  // at its sense_body, with the see
+  EXPECT_FALSE(p.agent.world().predicted_cycle());
+  EXPECT_EQ(p.agent.world().last_see_cycle(), 2);
+  // Its sense_body lost: the see is taken at the cycle's deadline.
+  p.agent.on_tick(1205, p.out);
+  p.agent.on_datagram("(hear 3 30 our 3 \"hello\")", p.out);
+  p.agent.on_datagram("(see 3 ((f c) 10 0) ((l r) 40 10))", p.out);
+  p.agent.on_tick(1215, p.out);
+  EXPECT_EQ(p.thinks, 2);
+  for (std::int64_t t = 1220; t <= 1270; t += 5) p.agent.on_tick(t, p.out);
+  EXPECT_EQ(p.thinks, 3);
+  EXPECT_EQ(p.agent.world().last_see_cycle(), 3);
+}
+
 TEST(PlayerFaults, CountsTurnsThatTheServerDidNotExecuteAndDoesNotApplyThem) {
   Playing p;  // decided (turn 20) in cycle 1
   const double body = p.agent.world().self().body;

@@ -251,11 +251,11 @@ TEST(NetemGames, LossyGamesKeepTheirKicks) {
   }
   ASSERT_EQ(kicks.size(), 3u);
   ASSERT_GT(kicks[0].first, 0);
-  // Issue #17 asks for >= 70% on average: over 14 rounds (KickRatioOverSeveralGames,
-  // docs/benchmarks.md) the ratio of the mean kicks is 72%, but one round's ratio spreads from
-  // 40% to 144% (sd 26-42%), so one game cannot show 70%. The guard sits below every measured
-  // round (lowest 40%) and above what a collapse gives: our team before the fault handling 30%,
-  // helios-base under the same harness 2%.
+  // Issue #17 asks for >= 70% on average: over 16 rounds (KickRatioOverSeveralGames,
+  // docs/benchmarks.md) the ratio of the mean kicks is 75%, but one round's ratio spreads from
+  // 52% to 166% (sd 36%; 40% in an earlier run), so one game cannot show 70%. The guard sits
+  // below every measured round and above what a collapse gives: our team before the fault
+  // handling 30%, helios-base under the same harness 7-15% in most rounds.
   EXPECT_GE(kicks[2].first, 0.35 * kicks[0].first) << "LOSSY kicks at p = 0.2 against p = 0";
   EXPECT_GT(kicks[1].first, 0);
 }
