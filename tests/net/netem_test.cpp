@@ -143,7 +143,9 @@ int exchange(const udp::endpoint& proxy, int n, bool wait_first = false, int spa
   udp::socket c(io, udp::endpoint(kLocal, 0));
   int replies = 0;
   for (int i = 0; i < n; ++i) {
-    c.send_to(asio::buffer("m" + std::to_string(i)), proxy);
+    std::string text = "m";  // not "m" + to_string: g++ 12's -Wrestrict false positive
+    text += std::to_string(i);
+    c.send_to(asio::buffer(text), proxy);
     if (i == 0 && wait_first) {
       udp::endpoint from;
       if (recv_within(c, from, 2000)) ++replies;
