@@ -8,6 +8,7 @@
 #include <string>
 
 #include "gliders/agent/brain.h"
+#include "gliders/agent/skills.h"
 #include "gliders/core/angle.h"
 
 namespace gliders::agent {
@@ -770,18 +771,77 @@ void WorldModel::update_after_commands(const CommandSet& c) {
   note_sent(c);
   last_turn_moment_.reset();
   last_move_.reset();
+  last_dash_power_.reset();
+  last_dash_dir_.reset();
+  last_neck_moment_ = c.turn_neck_moment();
   switch (c.body()) {
     case BodyCommand::Turn: last_turn_moment_ = c.arg1(); break;
+    case BodyCommand::Dash:
+      last_dash_power_ = c.arg1();
+      last_dash_dir_ = c.arg2();
+      break;
     case BodyCommand::Move: last_move_ = Vec2{c.arg1(), c.arg2()}; break;
     case BodyCommand::Kick:
-      // The ball leaves with an unknown velocity: let the next see re-estimate it.
       if (self_.kickable) {
         sent_.ball_vel_count = ball_.vel_count;
-        ball_.vel_count = kUnknownCount;
+        sent_.ball_pos = ball_.pos;
+        sent_.ball_vel = ball_.vel;
+        if (!sp_.synch_mode && ball_.vel_count < kUnknownCount) {
+          // Real time: the see that would re-estimate the ball may be lost, and acting on a
+          // ball believed to lie still after our own kick chases a ghost. Carry the kick's
+          // expected effect (spec 4.6, without the noise); the next see corrects it.
+          const PlayerType& t = self_type();
+          const double power = std::clamp(c.arg1(), sp_.minpower, sp_.maxpower);
+          const double dir = std::clamp(c.arg2(), sp_.minmoment, sp_.maxmoment);
+          Vec2 accel = Vec2::polar(power * kick_rate(t, sp_, self_.pos, self_.body, ball_.pos), self_.body + dir);
+          if (accel.r() > sp_.ball_accel_max) accel = accel * (sp_.ball_accel_max / accel.r());
+          ball_.vel += accel;
+          if (ball_.vel.r() > sp_.ball_speed_max) ball_.vel = ball_.vel * (sp_.ball_speed_max / ball_.vel.r());
+          ball_.vel_count = 1;
+          sent_.ball_vel_estimated = true;
+        } else {
+          // The ball leaves with an unknown velocity: let the next see re-estimate it.
+          ball_.vel_count = kUnknownCount;
+        }
       }
       break;
     default: break;
   }
+}
+
+std::optional<InitialPlace> initial_place_from_see(const See& see) {
+  const auto& table = landmark_table();
+  // The facing of a new player: the spec says 0 (left) or 180 degrees (right); rcssserver 19
+  // faces a new right-team player towards +x as well (recorded). Try both.
+  for (const double face : {0.0, 180.0}) {
+    std::vector<std::pair<Vec2, double>> from;  // position, distance to the flag
+    for (const auto& lm : see.landmarks) {
+      if (lm.close_only) continue;
+      const auto it = table.find(lm.name);
+      if (it == table.end()) continue;
+      from.emplace_back(it->second - Vec2::polar(lm.dist, face + lm.dir), lm.dist);
+    }
+    if (from.size() < 3) continue;
+    Vec2 sum;
+    double wsum = 0.0;
+    for (const auto& [p, d] : from) {
+      const double w = 1.0 / (1.0 + d * d);  // the distance's quantisation grows with it
+      sum += p * w;
+      wsum += w;
+    }
+    const Vec2 mean = sum / wsum;
+    // A wrong facing scatters the flags' positions far beyond their quantisation.
+    const bool consistent = std::all_of(from.begin(), from.end(), [&](const auto& f) {
+      return (f.first - mean).r() <= 1.0 + 0.1 * f.second;
+    });
+    if (!consistent) continue;
+    const Side side = mean.x < 0.0 ? Side::Left : Side::Right;
+    const int unum = static_cast<int>(std::lround(std::fabs(mean.x) / 3.0));
+    if (unum < 1 || unum > 11) continue;
+    if (std::fabs(std::fabs(mean.x) - 3.0 * unum) > 1.2 || std::fabs(mean.y + 37.0) > 1.2) continue;
+    return InitialPlace{side, unum, mean};
+  }
+  return std::nullopt;
 }
 
 }  // namespace gliders::agent
