@@ -1,7 +1,8 @@
 // `gliders netem --listen L --server-port P [faults] [-- SERVER COMMAND...]`: a fault-injecting
 // UDP proxy between clients and a server (net/netem.h): ports L..L+N-1 forward to P..P+N-1.
-// With a server command it also runs the server (in its own session), can stop it mid-game
-// and start it again, and ends when the server ends.
+// --transcripts DIR records every client's datagrams (net/netem.h). With a server command it
+// also runs the server (in its own session), can stop it mid-game and start it again, and ends
+// when the server ends.
 #include <fmt/core.h>
 
 #include <atomic>
@@ -33,7 +34,7 @@ struct NetemArgs {
   std::uint64_t seed = 1;
   int spare_first = 0;
   double duration = 3600, stop_server_at = -1, restart_after = -1, linger = 1.0;
-  std::string log, stats, server_out;
+  std::string log, stats, server_out, transcripts;
   std::vector<std::string> server;
 };
 
@@ -75,6 +76,8 @@ Run add_netem(CLI::App& app) {
       ->capture_default_str();
   sub->add_option("--duration", a->duration, "stop after this many seconds")->capture_default_str();
   sub->add_option("--log", a->log, "write one line per datagram (time dir client action delay bytes text)");
+  sub->add_option("--transcripts", a->transcripts,
+                  "write each client's datagrams to DIR/player07.txt, coach.txt ... (the fixtures' transcript format)");
   sub->add_option("--stats", a->stats, "write the counts as JSON to this file (also printed on stdout)");
   sub->add_option("--stop-server-at", a->stop_server_at, "with a server command: stop the server after S seconds");
   sub->add_option("--restart-server-after", a->restart_after,
@@ -94,6 +97,7 @@ Run add_netem(CLI::App& app) {
     cfg.seed = a->seed;
     cfg.spare_first = a->spare_first;
     cfg.log_path = a->log;
+    cfg.transcript_dir = a->transcripts;
     net::Netem proxy(cfg);
     if (auto r = proxy.bind(); !r) {
       fmt::print(stderr, "gliders netem: {}\n", r.error().to_string());

@@ -8,8 +8,10 @@
 #include <array>
 #include <asio.hpp>
 #include <cstdio>
+#include <filesystem>
 #include <map>
 #include <mutex>
+#include <set>
 
 #include <fmt/format.h>
 
@@ -26,6 +28,41 @@ int draw_delay_ms(const Faults& f, double uniform01) {
   return std::max(0, static_cast<int>(std::lround(d)));
 }
 
+std::string transcript_line(std::int64_t ms, bool to_server, std::string_view d) {
+  while (!d.empty() && d.back() == '\0') d.remove_suffix(1);
+  std::string out = fmt::format("{}\t{}\t", ms, to_server ? "C2S" : "S2C");
+  out.reserve(out.size() + d.size() + 1);
+  for (char ch : d) {
+    switch (ch) {
+      case '\\': out += "\\\\"; break;
+      case '\n': out += "\\n"; break;
+      case '\r': out += "\\r"; break;
+      case '\0': out += "\\0"; break;
+      default: out += ch;
+    }
+  }
+  out += '\n';
+  return out;
+}
+
+std::string transcript_name(std::string_view up, std::string_view down) {
+  char side = 0;
+  int unum = 0;
+  const std::string reply(down.substr(0, 64));
+  if (up.starts_with("(dispinit")) return "monitor.txt";
+  if (reply.starts_with("(init ok)")) return "trainer.txt";
+  if (std::sscanf(reply.c_str(), "(init %c %d", &side, &unum) == 2 && (side == 'l' || side == 'r') && unum >= 1 &&
+      unum <= 11) {
+    const bool goalie = up.find("(goalie)") != std::string_view::npos;
+    return fmt::format("player{:02d}{}{}.txt", unum, goalie ? "-goalie" : "", side == 'r' ? "-r" : "");
+  }
+  if (std::sscanf(reply.c_str(), "(reconnect %c %d", &side, &unum) == 2 && (side == 'l' || side == 'r'))
+    return fmt::format("player{:02d}{}.txt", unum, side == 'r' ? "-r" : "");
+  if (reply.starts_with("(init l ok)")) return "coach.txt";
+  if (reply.starts_with("(init r ok)")) return "coach-r.txt";
+  return "client.txt";
+}
+
 namespace {
 enum class Dir : std::uint8_t { Up, Down };
 
@@ -39,6 +76,12 @@ struct ClientLink {
   udp::endpoint from;
   std::int64_t seen_up = 0, seen_down = 0;
   bool followed = false;
+  // Transcript: lines wait in `pending` until the server's first reply names the file.
+  std::string first_up, pending;
+  std::FILE* transcript = nullptr;
+  ~ClientLink() {
+    if (transcript) std::fclose(transcript);
+  }
 };
 }  // namespace
 
@@ -55,6 +98,7 @@ struct Netem::Impl {
   NetemStats st;
   std::FILE* log = nullptr;
   Clock::time_point start = Clock::now();
+  std::set<std::string> transcript_names;
 
   explicit Impl(NetemConfig c)
       : cfg(std::move(c)), up_rng(Rng::derive(cfg.seed, "netem up")), down_rng(Rng::derive(cfg.seed, "netem down")) {}
@@ -74,11 +118,51 @@ struct Netem::Impl {
     fmt::print(log, "{} {} {} {} {} {} {}\n", now_ms(), d == Dir::Up ? "up" : "down", client, action, delay, n, text);
   }
 
+  /// Appends one datagram to the client's transcript (C2S as sent, S2C as delivered).
+  void transcribe(Dir d, ClientLink& c, std::string_view data) {
+    if (cfg.transcript_dir.empty()) return;
+    if (d == Dir::Up && c.first_up.empty()) c.first_up.assign(data.substr(0, 256));
+    c.pending += transcript_line(now_ms(), d == Dir::Up, data);
+    if (!c.transcript && d == Dir::Down) open_transcript(c, data);
+    if (c.transcript) {
+      std::fwrite(c.pending.data(), 1, c.pending.size(), c.transcript);
+      c.pending.clear();
+    }
+  }
+
+  void open_transcript(ClientLink& c, std::string_view first_down) {
+    const std::string base = transcript_name(c.first_up, first_down);
+    std::string name = base;
+    for (int k = 2; transcript_names.count(name) != 0; ++k)  // a second client of the same name
+      name = base.substr(0, base.size() - 4) + fmt::format("-{}.txt", k);
+    transcript_names.insert(name);
+    const std::string path = (std::filesystem::path(cfg.transcript_dir) / name).string();
+    c.transcript = std::fopen(path.c_str(), "w");
+    if (!c.transcript) {
+      std::fprintf(stderr, "netem: cannot write the transcript %s\n", path.c_str());
+      cfg.transcript_dir.clear();  // said once; forwarding goes on
+    }
+  }
+
+  /// Clients that never got a reply still leave their datagrams.
+  void flush_transcripts() {
+    for (auto& [key, c] : clients) {
+      if (cfg.transcript_dir.empty()) break;
+      if (!c->transcript && !c->pending.empty()) open_transcript(*c, "");
+      if (c->transcript) {
+        std::fwrite(c->pending.data(), 1, c->pending.size(), c->transcript);
+        c->pending.clear();
+        std::fflush(c->transcript);
+      }
+    }
+  }
+
   /// Applies the faults of direction `d` to one datagram and schedules its copies.
   void pass(Dir d, ClientLink& c, const char* data, std::size_t n) {
     const Faults& f = d == Dir::Up ? cfg.up : cfg.down;
     Rng& rng = d == Dir::Up ? up_rng : down_rng;
     const std::int64_t seen = d == Dir::Up ? ++c.seen_up : ++c.seen_down;
+    if (d == Dir::Up) transcribe(d, c, std::string_view(data, n));
     // Draw for every datagram, spared or not, so that one stream decides the same way
     // whatever spare_first is for the datagrams after the spared ones.
     const bool lose = rng.bernoulli(f.loss);
@@ -107,8 +191,12 @@ struct Netem::Impl {
 
   void send_now(Dir d, ClientLink& c, const std::string& payload) {
     asio::error_code ec;
-    if (d == Dir::Up) c.upstream->send_to(asio::buffer(payload), c.upstream_to, 0, ec);
-    else listen[c.listen_index]->send_to(asio::buffer(payload), c.client, 0, ec);
+    if (d == Dir::Up) {
+      c.upstream->send_to(asio::buffer(payload), c.upstream_to, 0, ec);
+    } else {
+      listen[c.listen_index]->send_to(asio::buffer(payload), c.client, 0, ec);
+      transcribe(d, c, payload);
+    }
     std::lock_guard<std::mutex> lock(stats_mutex);
     ++(d == Dir::Up ? st.up : st.down).delivered;
   }
@@ -202,6 +290,11 @@ Result<void> Netem::bind() {
   }
   I.listen_buf.resize(I.listen.size());
   I.listen_from.resize(I.listen.size());
+  if (!I.cfg.transcript_dir.empty()) {
+    std::filesystem::create_directories(I.cfg.transcript_dir, ec);
+    if (ec || !std::filesystem::is_directory(I.cfg.transcript_dir))
+      return fail(I.cfg.transcript_dir, 0, "cannot make the transcript directory: " + ec.message());
+  }
   if (!I.cfg.log_path.empty()) {
     I.log = std::fopen(I.cfg.log_path.c_str(), "w");
     if (!I.log) return fail(I.cfg.log_path, 0, "cannot open the netem log for writing");
@@ -235,6 +328,7 @@ void Netem::run(std::chrono::milliseconds limit) {
   arm();
   I.io.run();
   if (I.log) std::fflush(I.log);
+  I.flush_transcripts();
 }
 
 NetemStats Netem::stats() const {

@@ -12,6 +12,8 @@
 #include <sstream>
 #include <thread>
 
+#include <fmt/format.h>
+
 #include "gliders/net/netem.h"
 
 using namespace gliders;
@@ -143,7 +145,7 @@ int exchange(const udp::endpoint& proxy, int n, bool wait_first = false, int spa
   udp::socket c(io, udp::endpoint(kLocal, 0));
   int replies = 0;
   for (int i = 0; i < n; ++i) {
-    c.send_to(asio::buffer("m" + std::to_string(i)), proxy);
+    c.send_to(asio::buffer(fmt::format("m{}", i)), proxy);
     if (i == 0 && wait_first) {
       udp::endpoint from;
       if (recv_within(c, from, 2000)) ++replies;
@@ -230,7 +232,7 @@ TEST(Netem, DelaysEveryDatagramAndLogsTheDraw) {
     udp::socket c(io, udp::endpoint(kLocal, 0));
     for (int i = 0; i < 20; ++i) {
       const auto sent = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now().time_since_epoch()).count();
-      c.send_to(asio::buffer("d" + std::to_string(i)), proxy.endpoint());
+      c.send_to(asio::buffer(fmt::format("d{}", i)), proxy.endpoint());
       udp::endpoint from;
       ASSERT_TRUE(recv_within(c, from, 2000)) << "datagram " << i;
       // Lower bound only (a loaded machine may add time, never remove it).
@@ -276,4 +278,108 @@ TEST(Netem, RefusesABadAddressAndAnEmptyPortList) {
   EXPECT_FALSE(Netem(cfg).bind().has_value());
   NetemConfig none;
   EXPECT_FALSE(Netem(none).bind().has_value());
+}
+
+TEST(NetemTranscript, LineIsTheFixturesFormatWithEscapesAndNoTrailingNuls) {
+  EXPECT_EQ(transcript_line(589, true, std::string_view("(init A (version 18))\0", 22)),
+            "589\tC2S\t(init A (version 18))\n");
+  EXPECT_EQ(transcript_line(7, false, std::string_view("a\\b\nc\rd\0e\0\0", 12)), "7\tS2C\ta\\\\b\\nc\\rd\\0e\n");
+}
+
+TEST(NetemTranscript, NameFollowsTheServersInitReply) {
+  EXPECT_EQ(transcript_name("(init T (version 18) (goalie))", "(init l 1 before_kick_off)"), "player01-goalie.txt");
+  EXPECT_EQ(transcript_name("(init T (version 18))", "(init l 7 before_kick_off)"), "player07.txt");
+  EXPECT_EQ(transcript_name("(init T (version 18))", "(init r 11 play_on)"), "player11-r.txt");
+  EXPECT_EQ(transcript_name("(reconnect T 4)", "(reconnect r 4 play_on)"), "player04-r.txt");
+  EXPECT_EQ(transcript_name("(init T (version 18))", "(init l ok)"), "coach.txt");
+  EXPECT_EQ(transcript_name("(init T (version 18))", "(init r ok)"), "coach-r.txt");
+  EXPECT_EQ(transcript_name("(init (version 18))", "(init ok)"), "trainer.txt");
+  EXPECT_EQ(transcript_name("(dispinit version 5)", "(server_param (goal_width 14.02))"), "monitor.txt");
+  EXPECT_EQ(transcript_name("(init T (version 99))", "(error illegal_client_version)"), "client.txt");
+  EXPECT_EQ(transcript_name("(init T)", ""), "client.txt");
+}
+
+namespace {
+/// A server that answers its first datagram as rcssserver answers a player init, then echoes.
+class InitServer {
+ public:
+  InitServer() : main_(io_, udp::endpoint(kLocal, 0)) { thread_ = std::thread([this] { loop(); }); }
+  ~InitServer() {
+    stop_ = true;
+    thread_.join();
+  }
+  int port() const { return main_.local_endpoint().port(); }
+
+ private:
+  void loop() {
+    int next_unum = 1;
+    while (!stop_) {
+      udp::endpoint from;
+      auto got = recv_within(main_, from, 10);
+      if (!got) continue;
+      std::string reply;
+      if (got->starts_with("(init")) {
+        reply = fmt::format("(init l {} before_kick_off)", next_unum++);
+        reply.push_back('\0');
+      } else {
+        reply = fmt::format("echo {}", *got);
+      }
+      main_.send_to(asio::buffer(reply), from);
+    }
+  }
+  asio::io_context io_;
+  udp::socket main_;
+  std::atomic<bool> stop_{false};
+  std::thread thread_;
+};
+
+std::string slurp(const std::filesystem::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+}  // namespace
+
+TEST(NetemTranscript, WritesOneFilePerClientNamedByItsInitReply) {
+  const auto dir = std::filesystem::temp_directory_path() / ("netem_transcripts_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  InitServer server;
+  NetemConfig cfg;
+  cfg.transcript_dir = dir.string();
+  {
+    Proxy proxy(cfg, server.port());
+    asio::io_context io;
+    for (const char* init : {"(init T (version 18) (goalie))", "(init T (version 18))"}) {
+      udp::socket c(io, udp::endpoint(kLocal, 0));
+      c.send_to(asio::buffer(std::string(init) + '\0'), proxy.endpoint());
+      udp::endpoint from;
+      ASSERT_TRUE(recv_within(c, from, 2000));
+      c.send_to(asio::buffer(std::string("(turn 10)(done)")), proxy.endpoint());
+      ASSERT_TRUE(recv_within(c, from, 2000));
+    }
+  }
+  const std::string goalie = slurp(dir / "player01-goalie.txt");
+  const std::string player = slurp(dir / "player02.txt");
+  // Without the ms column: the four datagrams in order, the NUL of the reply stripped.
+  std::istringstream lines(goalie);
+  std::vector<std::string> rest;
+  for (std::string line; std::getline(lines, line);) {
+    const auto tab = line.find('\t');
+    ASSERT_NE(tab, std::string::npos) << line;
+    EXPECT_GE(std::stol(line.substr(0, tab)), 0) << line;
+    rest.push_back(line.substr(tab + 1));
+  }
+  const std::vector<std::string> expected = {"C2S\t(init T (version 18) (goalie))", "S2C\t(init l 1 before_kick_off)",
+                                             "C2S\t(turn 10)(done)", "S2C\techo (turn 10)(done)"};
+  EXPECT_EQ(rest, expected) << goalie;
+  EXPECT_NE(player.find("S2C\t(init l 2 before_kick_off)\n"), std::string::npos) << player;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(NetemTranscript, RefusesATranscriptDirectoryThatCannotBeMade) {
+  NetemConfig cfg;
+  cfg.ports = {{.listen = 0, .upstream = 6000}};
+  cfg.transcript_dir = "/proc/no-such-dir/transcripts";
+  auto r = Netem(cfg).bind();
+  ASSERT_FALSE(r.has_value());
+  EXPECT_NE(r.error().to_string().find("transcript"), std::string::npos);
 }

@@ -14,6 +14,7 @@
 #include <cstdint>
 #include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "gliders/core/error.h"
@@ -47,7 +48,23 @@ struct NetemConfig {
   /// Optional event log: one line per datagram, "T_MS DIR CLIENT ACTION DELAY_MS BYTES TEXT"
   /// (DIR up/down, ACTION pass/drop/dup, TEXT the first 40 characters).
   std::string log_path;
+  /// Optional per-client transcripts in the format of ../shared/fixtures/transcripts (what
+  /// `gliders sensor-conformance` reads): one file per client in this directory, one line per
+  /// datagram `<ms>\t<C2S|S2C>\t<message>` (see transcript_line). C2S is written as the client
+  /// sent it, S2C as it was delivered to the client (after the faults). A file is named after
+  /// the server's first reply (transcript_name), so lines wait in memory until then.
+  std::string transcript_dir;
 };
+
+/// One transcript line: ms since the proxy started, the direction, the datagram without its
+/// trailing NULs, with backslash, newline, CR and NUL written as \\ \n \r \0; ends in '\n'.
+std::string transcript_line(std::int64_t ms, bool to_server, std::string_view datagram);
+
+/// The file name of a client's transcript from its first C2S datagram and the server's first
+/// reply: `player07.txt` (`player01-goalie.txt` for a goalie init) for a left player,
+/// `player07-r.txt` on the right, `coach.txt` / `coach-r.txt` for an online coach, `trainer.txt`,
+/// `monitor.txt` (a dispinit); `client.txt` for anything else (an error reply). The caller makes it unique.
+std::string transcript_name(std::string_view first_up, std::string_view first_down);
 
 struct DirectionStats {
   std::int64_t received = 0;    ///< datagrams that reached the proxy
