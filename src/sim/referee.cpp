@@ -971,7 +971,9 @@ FoulOutcome check_foul(World& w, int tackler, bool foul) {
         o.charge = true;
       }
     }
-    if (w.player(i).dash_cycles <= 0) continue;  // has not dashed recently
+    // rcssserver Player::dashed() is dash_cycles >= 0: a dash in this or the previous cycle
+    // (recorded: a charge called on a tackle in the cycle after the opponent's dash).
+    if (w.player(i).dash_cycles < 0) continue;
     Vec2 rel = w.player(i).pos - tpos;
     if (rel.r2() > ball_dist2) continue;
     rel = rel.rotated(-ball_angle);

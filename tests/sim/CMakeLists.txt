@@ -12,6 +12,7 @@ foreach(test_file ${sim_test_files})
   elseif(TARGET gliders_log)
     target_link_libraries(sim_${name} PRIVATE gliders_log)
   endif()
-  target_compile_definitions(sim_${name} PRIVATE GLIDERS_FIXTURES="${GLIDERS_FIXTURES}")
+  target_compile_definitions(sim_${name} PRIVATE GLIDERS_FIXTURES="${GLIDERS_FIXTURES}"
+                             GLIDERS_TEST_DATA="${CMAKE_SOURCE_DIR}/tests/data")
   gtest_discover_tests(sim_${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endforeach()

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "gliders/sim/physics.h"
 #include "referee_support.h"
 
 namespace gliders::sim {
@@ -703,12 +704,27 @@ TEST(RefereeFoul, NormalTackleFromBehindIsAFoulRedCardProbabilityGivesYellow) {
 TEST(RefereeFoul, VictimThatDidNotDashOrFacesAwayIsNoFoul) {
   for (int variant = 0; variant < 2; ++variant) {
     World w = foul_world(1.0);
-    if (variant == 0) w.player(R(10)).dash_cycles = 0;
+    if (variant == 0) w.player(R(10)).dash_cycles = -1;  // last dash two or more steps ago
     else w.player(R(10)).body = 150.0;
     Outbox out;
     referee::on_tackle(w, out, L(6), 1.5, false);
     EXPECT_EQ(w.mode, PlayMode::PlayOn) << variant;
   }
+}
+
+// Recorded on the real server (tests/data/own-team-conformance, cycle 126): a tackle in the
+// receive phase after the victim's dash, before his next command, is charged. rcssserver's
+// dashed() is dash_cycles >= 0, and the step after a dash leaves it at 0.
+TEST(RefereeFoul, VictimThatDashedInThePreviousCycleCounts) {
+  World w = foul_world(1.0);
+  w.player(R(10)).dash_cycles = 1;
+  reset_command_flags(w, R(10));  // the step after the dash
+  EXPECT_EQ(w.player(R(10)).dash_cycles, 0);
+  Outbox out;
+  referee::on_tackle(w, out, L(6), 1.5, false);
+  EXPECT_EQ(w.mode, PlayMode::FoulCharge_l);
+  reset_command_flags(w, R(10));
+  EXPECT_EQ(w.player(R(10)).dash_cycles, -1);
 }
 
 TEST(RefereeFoul, FoulInOwnPenaltyAreaGivesIndirectFreeKick) {
