@@ -4,6 +4,7 @@
 #include <zlib.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -83,12 +84,53 @@ Context make_context(const log::Game& g) {
   return c;
 }
 
-/// The World at show record `f`. `next` (the following record, or null) tells what the log
-/// cannot say by itself: the TACKLE and FOUL_CHARGED bits of a show were set before the step
-/// and survive its end only while the tackle / foul cycles are still running, so the state
-/// the sensors saw after this step is the one the next record still shows (a foul call clears
-/// the tackler's cycles but not the bit already written).
-void load_frame(World& w, const log::Frame& f, const log::Frame* next) {
+using LaterStates = std::array<std::uint32_t, kNumPlayers>;
+
+bool is_successor(const log::Frame& f, const log::Frame& n) {
+  return (n.cycle == f.cycle && n.stoppage == f.stoppage + 1) || (n.cycle == f.cycle + 1 && n.stoppage == 0);
+}
+
+/// What the record after `game.frames[i]` shows of each player's state (see load_frame). With no
+/// successor (the game's last record, the half-time gap) the TACKLE bit is projected from the
+/// tackle counter instead: the tackle that raised it ran `tackle_cycles` steps (recorded: a
+/// tackle first shown at 391 reads "(expires 0)" in the sense_body of 400, the last record).
+LaterStates later_states(const log::Game& game, std::size_t i, int tackle_cycles) {
+  LaterStates out{};
+  const log::Frame& f = game.frames[i];
+  const bool has_next = i + 1 < game.frames.size() && is_successor(f, game.frames[i + 1]);
+  for (int p = 0; p < kNumPlayers; ++p) {
+    const auto pi = static_cast<std::size_t>(p);
+    if (has_next) {
+      out[pi] = game.frames[i + 1].players[pi].state;
+      continue;
+    }
+    std::uint32_t st = f.players[pi].state;
+    if (st & log::state::kTackle) {
+      // The first record showing the current tackle count, walking back over successors.
+      const int count = f.players[pi].counters.tackle;
+      std::size_t first = i;
+      bool found = false;
+      while (first > 0 && is_successor(game.frames[first - 1], game.frames[first])) {
+        if (game.frames[first - 1].players[pi].counters.tackle != count) {
+          found = true;
+          break;
+        }
+        --first;
+      }
+      const long steps = static_cast<long>(i - first) + 1;  // steps since the tackle, this one included
+      if (found && steps >= tackle_cycles) st &= ~log::state::kTackle;
+    }
+    out[pi] = st;
+  }
+  return out;
+}
+
+/// The World at show record `f`. `later` (the states of the following record, later_states)
+/// tells what the log cannot say by itself: the TACKLE and FOUL_CHARGED bits of a show were set
+/// before the step and survive its end only while the tackle / foul cycles are still running,
+/// so the state the sensors saw after this step is the one the next record still shows (a foul
+/// call clears the tackler's cycles but not the bit already written).
+void load_frame(World& w, const log::Frame& f, const LaterStates& later_of) {
   w.time = f.cycle;
   w.stoppage_time = f.stoppage;
   if (auto m = play_mode_from_name(log::playmode_name(f.playmode))) w.mode = *m;
@@ -116,7 +158,7 @@ void load_frame(World& w, const log::Frame& f, const log::Frame* next) {
     p.capacity = lp.capacity;
     p.state = lp.state;
     p.kick_cycles = (lp.state & log::state::kKick) ? 1 : 0;
-    const std::uint32_t later = next != nullptr ? next->players[static_cast<std::size_t>(i)].state : lp.state;
+    const std::uint32_t later = later_of[static_cast<std::size_t>(i)];
     p.tackle_cycles = (lp.state & later & log::state::kTackle) ? 1 : 0;
     p.foul_cycles = (lp.state & later & log::state::kFoulCharged) ? 1 : 0;
     p.yellow_cards = (lp.state & log::state::kYellowCard) ? 1 : 0;
@@ -831,13 +873,7 @@ World world_from_rcg(const log::Game& game, std::size_t frame_index, std::uint32
   Context ctx = make_context(game);
   ctx.base.rng_sensor = Rng(seed);
   if (frame_index < game.frames.size()) {
-    const log::Frame& f = game.frames[frame_index];
-    const log::Frame* next = nullptr;
-    if (frame_index + 1 < game.frames.size()) {
-      const log::Frame& n = game.frames[frame_index + 1];
-      if ((n.cycle == f.cycle && n.stoppage == f.stoppage + 1) || (n.cycle == f.cycle + 1 && n.stoppage == 0)) next = &n;
-    }
-    load_frame(ctx.base, f, next);
+    load_frame(ctx.base, game.frames[frame_index], later_states(game, frame_index, ctx.base.sp.tackle_cycles));
   }
   return ctx.base;
 }
@@ -851,14 +887,8 @@ SensorConformanceReport check_sensor_conformance(const log::Game& game,
   for (std::size_t i = 0; i < game.frames.size(); ++i)
     frame_at.emplace(std::make_pair(game.frames[i].cycle, game.frames[i].stoppage), i);
 
-  auto next_of = [&game](std::size_t i) -> const log::Frame* {
-    if (i + 1 >= game.frames.size()) return nullptr;
-    const log::Frame& f = game.frames[i];
-    const log::Frame& n = game.frames[i + 1];
-    const bool successor = (n.cycle == f.cycle && n.stoppage == f.stoppage + 1) ||
-                           (n.cycle == f.cycle + 1 && n.stoppage == 0);
-    return successor ? &n : nullptr;  // not across the half-time gap
-  };
+  const int tackle_cycles = ctx.base.sp.tackle_cycles;
+  auto next_of = [&game, tackle_cycles](std::size_t i) { return later_states(game, i, tackle_cycles); };
   for (const TranscriptText& t : transcripts) {
     int self = -1;
     std::map<int, int> occurrences;  // sense_body count per cycle
