@@ -422,7 +422,10 @@ struct Stadium::Impl {
     for (auto& [side, t] : out.to_coach) send_coach(side, std::move(t));
     for (const auto& r : out.referee) {
       rcl_line(r.time, r.stoppage_time, "(referee " + r.text + ")");
-      send_all(sim::referee_say(W, r.text));
+      // Stamped with the cycle of the call, as the rcl line: a call that ends a stoppage is
+      // made before the step moves the clock on (recorded: rcl 66,31 free_kick_r is heard as
+      // "(hear 66 referee free_kick_r)", the after-goal kick-off 620,51 as "(hear 620 ...").
+      send_all(sim::referee_say(W, r.text, r.time));
       if (sp().send_comms) board("(referee " + r.text + ")");
       if (sp().record_messages && rcg.is_open() && W.mode != PlayMode::BeforeKickOff && W.mode != PlayMode::TimeOver) {
         log::MsgRecord m{r.time, -1, 1, "(referee " + r.text + ")"};
@@ -684,7 +687,7 @@ struct Stadium::Impl {
     std::string r = "(ok team_names";
     if (!W.teams[0].name.empty()) r += " (team l " + W.teams[0].name + ")";
     if (!W.teams[1].name.empty()) r += " (team r " + W.teams[1].name + ")";
-    return r + ")";
+    return r + ")\n";  // Coach::team_names ends its stream with std::endl (recorded: "...))\n\0")
   }
   std::string check_ball_text() const {
     const sim::World& W = s.w_;
@@ -958,7 +961,7 @@ struct Stadium::Impl {
       } else if (h == "recover") {
         for (int i = 0; i < sim::kNumPlayers; ++i)
           if (W.player(i).enabled) sim::recover_all(W, i);
-        send(c.ep, "(ok recover)");
+        send(c.ep, "(ok recover)\n");  // Coach::recover: std::endl, as team_names
       } else if (h == "check_ball") {
         send(c.ep, check_ball_text());
       } else if (h == "say" && v.size() >= 2) {

@@ -251,7 +251,7 @@ class ProbeClient {
       if (n <= 0) continue;
       to_ = from;
       std::string t(buf, static_cast<std::size_t>(n));
-      while (!t.empty() && (t.back() == '\0' || t.back() == '\n')) t.pop_back();
+      while (!t.empty() && t.back() == '\0') t.pop_back();
       for (const char* periodic : {"(see_global", "(hear", "(player_type", "(server_param", "(player_param",
                                    "(sense_body", "(see ", "(change_player_type", "(clang", "(ok clang"})
         if (t.rfind(periodic, 0) == 0) t.clear();
@@ -284,8 +284,8 @@ std::vector<std::vector<std::string>> online_coach_replies(int port, const std::
 }  // namespace
 
 // Protocol gap: rcssserver runs only the first command of an online coach's datagram. Recorded
-// from the real server here and compared with ours, datagram by datagram (the replies' text up
-// to a trailing newline, which the real server puts after team_names).
+// from the real server here and compared with ours, datagram by datagram, byte for byte but the
+// final NUL (team_names ends in a newline on both).
 TEST(RealServerE2E, OnlineCoachRunsOnlyTheFirstCommandOfADatagramOnBothServers) {
   std::string why;
   const auto ref = e2e::reference_dir(why);
@@ -310,7 +310,7 @@ TEST(RealServerE2E, OnlineCoachRunsOnlyTheFirstCommandOfADatagramOnBothServers) 
     seen.push_back(online_coach_replies(port, datagrams));
   }
   const std::vector<std::vector<std::string>> expected = {
-      {"(ok team_names (team l A))"}, {"(ok eye on)"}, {"(ok eye off)"}, {"(ok team_names (team l A))"}};
+      {"(ok team_names (team l A))\n"}, {"(ok eye on)"}, {"(ok eye off)"}, {"(ok team_names (team l A))\n"}};
   EXPECT_EQ(seen[0], expected) << "the real server's replies changed";
   EXPECT_EQ(seen[1], seen[0]) << "our server differs from the real one";
 }

@@ -140,7 +140,7 @@ TEST(Compression, CoachesAndMonitors) {
   EXPECT_EQ(r[0].compression, -1);
   r = say(st, 5, zipped("(team_names)"), ServerPort::OnlineCoach);
   ASSERT_EQ(r.size(), 1u);
-  EXPECT_EQ(r[0].text, "(ok team_names (team l A))");
+  EXPECT_EQ(r[0].text, "(ok team_names (team l A))\n");
   EXPECT_EQ(r[0].compression, 3);
 
   connect(st, 6, "(init (version 19))", ServerPort::Trainer);
@@ -615,13 +615,45 @@ TEST(OnlineCoach, RunsOnlyTheFirstCommandOfADatagram) {
   connect(st, 1, "(init A (version 19))");
   connect(st, 5, "(init A (version 19))", ServerPort::OnlineCoach);
   EXPECT_EQ(texts(say(st, 5, "(team_names)(eye on)", ServerPort::OnlineCoach)),
-            std::vector<std::string>{"(ok team_names (team l A))"});
+            std::vector<std::string>{"(ok team_names (team l A))\n"});
   EXPECT_EQ(texts(say(st, 5, "(eye on)(team_names)", ServerPort::OnlineCoach)), std::vector<std::string>{"(ok eye on)"});
   EXPECT_EQ(texts(say(st, 5, "(eye off) (team_names)", ServerPort::OnlineCoach)),
             std::vector<std::string>{"(ok eye off)"});
   // A single command is unaffected.
   EXPECT_EQ(texts(say(st, 5, "(team_names)", ServerPort::OnlineCoach)),
-            std::vector<std::string>{"(ok team_names (team l A))"});
+            std::vector<std::string>{"(ok team_names (team l A))\n"});
+}
+
+}  // namespace
+}  // namespace gliders::server
+
+namespace gliders::server {
+namespace {
+
+// ------------------------------------------------------------------ referee hear stamps
+// Recorded (shared/fixtures/transcripts, player 2): the free kick that ends a foul stoppage is
+// called at 66,31 and heard as "(hear 66 referee free_kick_r)", though the clock then moves
+// to 67; likewise "(hear 379 ...)" and "(hear 404 ...)". The stamp is the call's cycle.
+TEST(RefereeHear, TheCallThatEndsAStoppageIsStampedWithItsCycle) {
+  Stadium st(quiet());
+  connect(st, 1, "(init A (version 19))");
+  connect(st, 2, "(init B (version 19))");
+  st.kick_off();
+  sim::World& W = st.world_mut();
+  W.time = 66;
+  W.mode = PlayMode::FoulCharge_l;
+  W.referee.after_foul_time = 30;  // the next step ends the stoppage
+  st.take_outgoing();
+  std::vector<std::string> heard;
+  for (int t = 0; t < 200 && W.mode == PlayMode::FoulCharge_l; ++t) {
+    st.tick();
+    if (st.thinking()) st.end_think();
+  }
+  ASSERT_EQ(W.mode, PlayMode::FreeKick_r);
+  EXPECT_EQ(W.time, 67);
+  for (const auto& d : to(st.take_outgoing(), 1))
+    if (starts(d.text, "(hear ")) heard.push_back(d.text);
+  EXPECT_EQ(heard, std::vector<std::string>{"(hear 66 referee free_kick_r)"});
 }
 
 }  // namespace

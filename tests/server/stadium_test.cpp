@@ -255,9 +255,9 @@ TEST(StadiumTrainer, CoachModeCommands) {
   EXPECT_EQ(cmd("(change_mode play_on)"), std::vector<std::string>{"(ok change_mode)"});
   EXPECT_EQ(st.world().mode, sim::PlayMode::PlayOn);
   EXPECT_EQ(cmd("(change_mode no_such_mode)"), std::vector<std::string>{"(error illegal_mode)"});
-  EXPECT_EQ(cmd("(team_names)"), std::vector<std::string>{"(ok team_names (team l A))"});
+  EXPECT_EQ(cmd("(team_names)"), std::vector<std::string>{"(ok team_names (team l A))\n"});
   EXPECT_EQ(cmd("(eye on)"), std::vector<std::string>{"(ok eye on)"});
-  EXPECT_EQ(cmd("(recover)"), std::vector<std::string>{"(ok recover)"});
+  EXPECT_EQ(cmd("(recover)"), std::vector<std::string>{"(ok recover)\n"});
   auto look = cmd("(look)");
   ASSERT_EQ(look.size(), 1u);
   EXPECT_TRUE(starts(look[0], "(ok look "));
