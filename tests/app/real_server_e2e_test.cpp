@@ -16,6 +16,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <regex>
 #include <set>
 #include <thread>
@@ -267,10 +268,16 @@ class ProbeClient {
 
 // The replies of a server on `port` to an online coach's multi-command datagrams (a player of
 // team A connected first, as the coach's init needs).
-std::vector<std::vector<std::string>> online_coach_replies(int port, const std::vector<std::string>& datagrams) {
-  ProbeClient player(port), coach(port + 2);
-  player.send("(init A (version 19))");
-  player.replies(300);
+std::vector<std::vector<std::string>> online_coach_replies(int port, const std::vector<std::string>& datagrams,
+                                                           int players = 1) {
+  std::vector<std::unique_ptr<ProbeClient>> team;
+  for (int i = 0; i < players; ++i) {
+    team.push_back(std::make_unique<ProbeClient>(port));
+    // With several players the first is the goalie (unum 1).
+    team.back()->send(players > 1 && i == 0 ? "(init A (version 19) (goalie))" : "(init A (version 19))");
+    team.back()->replies(300);
+  }
+  ProbeClient coach(port + 2);
   coach.send("(init A (version 19))");
   coach.replies(300);
   std::vector<std::vector<std::string>> out;
@@ -281,7 +288,53 @@ std::vector<std::vector<std::string>> online_coach_replies(int port, const std::
   return out;
 }
 
+// The replies to `datagrams` of an online coach on the real server and on ours (a fresh server
+// each, no logs): {real, ours}.
+std::vector<std::vector<std::vector<std::string>>> coach_replies_on_both(const fs::path& view, const fs::path& dir,
+                                                                        const std::vector<std::string>& datagrams,
+                                                                        int players) {
+  std::vector<std::vector<std::vector<std::string>>> seen;
+  for (bool real : {true, false}) {
+    const int port = e2e::free_ports(27000 + static_cast<int>(getpid() % 500) * 6, 3, false);
+    if (port <= 0) return {};
+    std::vector<std::string> server = real ? std::vector<std::string>{"/bin/sh", (view / "rcssserver").string()}
+                                           : std::vector<std::string>{GLIDERS_BIN, "server", "--quiet"};
+    for (const auto& o : {"server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(port + 1),
+                          "server::olcoach_port=" + std::to_string(port + 2), std::string("server::game_logging=false"),
+                          std::string("server::text_logging=false")})
+      server.push_back(o);
+    e2e::Session srv(e2e::start(server, dir / (real ? "real.out" : "ours.out"), true));
+    if (!e2e::wait_udp_bound(port + 2, std::chrono::seconds(15))) return {};
+    seen.push_back(online_coach_replies(port, datagrams, players));
+  }
+  return seen;
+}
+
 }  // namespace
+
+// Protocol gap "the goalie type-change warning": rcssserver counts a player under a type only
+// once substituted (Team::substitute, old type -1 before), so the goalie's change to type 0 is
+// refused while another player was substituted to 0 and accepted once that one moved on.
+// Recorded from the real server before the kick-off, compared with ours reply by reply.
+TEST(RealServerE2E, GoalieTypeChangesGetTheSameRepliesOnBothServers) {
+  std::string why;
+  const auto ref = e2e::reference_dir(why);
+  if (!ref) GTEST_SKIP() << why;
+  TempDir tmp("goalie-types");
+  const auto view = e2e::reference_view(*ref, tmp.path / "ref", why);
+  ASSERT_TRUE(view) << why;
+  const std::vector<std::string> datagrams = {
+      "(change_player_type 2 0)", "(change_player_type 1 0)", "(change_player_type 2 3)", "(change_player_type 1 0)",
+      "(change_player_type 1 0)", "(change_player_type 3 3)", "(change_player_type 1 5)", "(change_player_type 1 goalie)"};
+  const auto seen = coach_replies_on_both(*view, tmp.path, datagrams, 3);
+  ASSERT_EQ(seen.size(), 2u) << "a server did not start";
+  const std::vector<std::vector<std::string>> expected = {
+      {"(ok change_player_type 2 0)"}, {"(warning max_of_that_type_on_field)"}, {"(ok change_player_type 2 3)"},
+      {"(ok change_player_type 1 0)"}, {"(ok change_player_type 1 0)"},        {"(warning max_of_that_type_on_field)"},
+      {"(ok change_player_type 1 5)"}, {"(error goalie_already_exists)"}};
+  EXPECT_EQ(seen[0], expected) << "the real server's replies changed";
+  EXPECT_EQ(seen[1], seen[0]) << "our server differs from the real one";
+}
 
 // Protocol gap: rcssserver runs only the first command of an online coach's datagram. Recorded
 // from the real server here and compared with ours, datagram by datagram, byte for byte but the
@@ -295,20 +348,8 @@ TEST(RealServerE2E, OnlineCoachRunsOnlyTheFirstCommandOfADatagramOnBothServers) 
   ASSERT_TRUE(view) << why;
   const std::vector<std::string> datagrams = {"(team_names)(eye on)", "(eye on)(team_names)", "(eye off) (team_names)",
                                               "(team_names)"};
-  std::vector<std::vector<std::vector<std::string>>> seen;
-  for (bool real : {true, false}) {
-    const int port = e2e::free_ports(27000 + static_cast<int>(getpid() % 500) * 6, 3, false);
-    ASSERT_GT(port, 0);
-    std::vector<std::string> server = real ? std::vector<std::string>{"/bin/sh", (*view / "rcssserver").string()}
-                                           : std::vector<std::string>{GLIDERS_BIN, "server", "--quiet"};
-    for (const auto& o : {"server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(port + 1),
-                          "server::olcoach_port=" + std::to_string(port + 2), std::string("server::game_logging=false"),
-                          std::string("server::text_logging=false")})
-      server.push_back(o);
-    e2e::Session srv(e2e::start(server, tmp.path / (real ? "real.out" : "ours.out"), true));
-    ASSERT_TRUE(e2e::wait_udp_bound(port + 2, std::chrono::seconds(15)));
-    seen.push_back(online_coach_replies(port, datagrams));
-  }
+  const auto seen = coach_replies_on_both(*view, tmp.path, datagrams, 1);
+  ASSERT_EQ(seen.size(), 2u) << "a server did not start";
   const std::vector<std::vector<std::string>> expected = {
       {"(ok team_names (team l A))\n"}, {"(ok eye on)"}, {"(ok eye off)"}, {"(ok team_names (team l A))\n"}};
   EXPECT_EQ(seen[0], expected) << "the real server's replies changed";

@@ -658,3 +658,36 @@ TEST(RefereeHear, TheCallThatEndsAStoppageIsStampedWithItsCycle) {
 
 }  // namespace
 }  // namespace gliders::server
+
+namespace gliders::server {
+namespace {
+
+// Recorded from the real rcssserver 19.0.0 (tests/app/real_server_e2e_test.cpp runs the same
+// datagrams on both servers): three players of A (unum 1 the goalie) and A's online coach,
+// before the kick-off. A player counts under a type only once substituted, so the goalie's
+// change to type 0 is refused while unum 2 holds type 0 and accepted once it moved on.
+TEST(OnlineCoach, GoalieTypeChangeRepliesAsRecorded) {
+  Stadium st(quiet());
+  connect(st, 1, "(init A (version 19) (goalie))");
+  connect(st, 2, "(init A (version 19))");
+  connect(st, 3, "(init A (version 19))");
+  connect(st, 5, "(init A (version 19))", ServerPort::OnlineCoach);
+  const std::vector<std::pair<std::string, std::string>> recorded = {
+      {"(change_player_type 2 0)", "(ok change_player_type 2 0)"},
+      {"(change_player_type 1 0)", "(warning max_of_that_type_on_field)"},
+      {"(change_player_type 2 3)", "(ok change_player_type 2 3)"},
+      {"(change_player_type 1 0)", "(ok change_player_type 1 0)"},
+      {"(change_player_type 1 0)", "(ok change_player_type 1 0)"},
+      {"(change_player_type 3 3)", "(warning max_of_that_type_on_field)"},
+      {"(change_player_type 1 5)", "(ok change_player_type 1 5)"},
+      {"(change_player_type 1 goalie)", "(error goalie_already_exists)"}};
+  for (const auto& [cmd, reply] : recorded) {
+    std::vector<std::string> got;
+    for (const auto& t : texts(say(st, 5, cmd, ServerPort::OnlineCoach)))
+      if (!starts(t, "(change_player_type ")) got.push_back(t);  // the broadcast of a change
+    EXPECT_EQ(got, std::vector<std::string>{reply}) << cmd;
+  }
+}
+
+}  // namespace
+}  // namespace gliders::server
