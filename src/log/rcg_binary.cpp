@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "gliders/core/numfmt.h"
+#include "gliders/log/binary_layout.h"
 #include "internal.h"
 
 namespace gliders::log::detail {
@@ -48,101 +49,11 @@ struct Cursor {
   }
 };
 
-// One field of a binary parameter struct: its name and whether it is an Int16 (raw value) or an
-// Int32 (scaled by 65536 unless `raw32`).
-struct Field {
-  const char* name;
-  char type;  // 's' Int16, 'i' Int32 scaled, 'r' Int32 raw
-};
-
-// server_params_t of rcssserver's v3 log, in struct order. Names are the server's parameter
-// names where the struct member has a plain counterpart.
-const std::vector<Field>& server_param_fields() {
-  static const std::vector<Field> f = {
-      {"goal_width", 'i'}, {"inertia_moment", 'i'}, {"player_size", 'i'}, {"player_decay", 'i'},
-      {"player_rand", 'i'}, {"player_weight", 'i'}, {"player_speed_max", 'i'}, {"player_accel_max", 'i'},
-      {"stamina_max", 'i'}, {"stamina_inc_max", 'i'}, {"recover_init", 'i'}, {"recover_dec_thr", 'i'},
-      {"recover_min", 'i'}, {"recover_dec", 'i'}, {"effort_init", 'i'}, {"effort_dec_thr", 'i'},
-      {"effort_min", 'i'}, {"effort_dec", 'i'}, {"effort_inc_thr", 'i'}, {"effort_inc", 'i'},
-      {"kick_rand", 'i'}, {"team_actuator_noise", 's'}, {"prand_factor_l", 'i'}, {"prand_factor_r", 'i'},
-      {"kick_rand_factor_l", 'i'}, {"kick_rand_factor_r", 'i'}, {"ball_size", 'i'}, {"ball_decay", 'i'},
-      {"ball_rand", 'i'}, {"ball_weight", 'i'}, {"ball_speed_max", 'i'}, {"ball_accel_max", 'i'},
-      {"dash_power_rate", 'i'}, {"kick_power_rate", 'i'}, {"kickable_margin", 'i'}, {"control_radius", 'i'},
-      {"control_radius_width", 'i'}, {"maxpower", 'i'}, {"minpower", 'i'}, {"maxmoment", 'i'},
-      {"minmoment", 'i'}, {"maxneckmoment", 'i'}, {"minneckmoment", 'i'}, {"maxneckang", 'i'},
-      {"minneckang", 'i'}, {"visible_angle", 'i'}, {"visible_distance", 'i'}, {"wind_dir", 'i'},
-      {"wind_force", 'i'}, {"wind_ang", 'i'}, {"wind_rand", 'i'}, {"kickable_area", 'i'},
-      {"catchable_area_l", 'i'}, {"catchable_area_w", 'i'}, {"catch_probability", 'i'},
-      {"goalie_max_moves", 's'}, {"ckick_margin", 'i'}, {"offside_active_area_size", 'i'},
-      {"wind_none", 's'}, {"wind_random", 's'}, {"say_coach_cnt_max", 's'}, {"say_coach_msg_size", 's'},
-      {"clang_win_size", 's'}, {"clang_define_win", 's'}, {"clang_meta_win", 's'}, {"clang_advice_win", 's'},
-      {"clang_info_win", 's'}, {"clang_mess_delay", 's'}, {"clang_mess_per_cycle", 's'}, {"half_time", 's'},
-      {"simulator_step", 's'}, {"send_step", 's'}, {"recv_step", 's'}, {"sense_body_step", 's'},
-      {"lcm_step", 's'}, {"say_msg_size", 's'}, {"hear_max", 's'}, {"hear_inc", 's'},
-      {"hear_decay", 's'}, {"catch_ban_cycle", 's'}, {"slow_down_factor", 's'}, {"use_offside", 's'},
-      {"forbid_kick_off_offside", 's'}, {"offside_kick_margin", 'i'}, {"audio_cut_dist", 'i'},
-      {"quantize_step", 'i'}, {"quantize_step_l", 'i'}, {"quantize_step_dir", 'i'},
-      {"quantize_step_dist_team_l", 'i'}, {"quantize_step_dist_team_r", 'i'},
-      {"quantize_step_dist_l_team_l", 'i'}, {"quantize_step_dist_l_team_r", 'i'},
-      {"quantize_step_dir_team_l", 'i'}, {"quantize_step_dir_team_r", 'i'}, {"coach", 's'},
-      {"coach_w_referee", 's'}, {"old_coach_hear", 's'}, {"send_vi_step", 's'},
-      {"slowness_on_top_for_left_team", 'i'}, {"slowness_on_top_for_right_team", 'i'},
-      {"keepaway_length", 'i'}, {"keepaway_width", 'i'}, {"ball_stuck_area", 'i'},
-      {"max_tackle_power", 'i'}, {"max_back_tackle_power", 'i'}, {"tackle_dist", 'i'},
-      {"tackle_back_dist", 'i'}, {"tackle_width", 'i'}, {"start_goal_l", 's'}, {"start_goal_r", 's'},
-      {"fullstate_l", 's'}, {"fullstate_r", 's'}, {"drop_ball_time", 's'}, {"synch_mode", 's'},
-      {"synch_offset", 's'}, {"synch_micro_sleep", 's'}, {"point_to_ban", 's'}, {"point_to_duration", 's'},
-  };
-  return f;
-}
-
-const std::vector<Field>& player_param_fields() {
-  static const std::vector<Field> f = {
-      {"player_types", 's'}, {"subs_max", 's'}, {"pt_max", 's'},
-      {"player_speed_max_delta_min", 'i'}, {"player_speed_max_delta_max", 'i'},
-      {"stamina_inc_max_delta_factor", 'i'}, {"player_decay_delta_min", 'i'},
-      {"player_decay_delta_max", 'i'}, {"inertia_moment_delta_factor", 'i'},
-      {"dash_power_rate_delta_min", 'i'}, {"dash_power_rate_delta_max", 'i'},
-      {"player_size_delta_factor", 'i'}, {"kickable_margin_delta_min", 'i'},
-      {"kickable_margin_delta_max", 'i'}, {"kick_rand_delta_factor", 'i'},
-      {"extra_stamina_delta_min", 'i'}, {"extra_stamina_delta_max", 'i'},
-      {"effort_max_delta_factor", 'i'}, {"effort_min_delta_factor", 'i'}, {"random_seed", 'r'},
-      {"new_dash_power_rate_delta_min", 'i'}, {"new_dash_power_rate_delta_max", 'i'},
-      {"new_stamina_inc_max_delta_factor", 'i'}, {"kick_power_rate_delta_min", 'i'},
-      {"kick_power_rate_delta_max", 'i'}, {"foul_detect_probability_delta_factor", 'i'},
-      {"catchable_area_l_stretch_min", 'i'}, {"catchable_area_l_stretch_max", 'i'},
-      {"sparelong10", 'i'}, {"allow_mult_default_type", 's'},
-  };
-  return f;
-}
-
-const std::vector<Field>& player_type_fields() {
-  static const std::vector<Field> f = {
-      {"id", 's'}, {"player_speed_max", 'i'}, {"stamina_inc_max", 'i'}, {"player_decay", 'i'},
-      {"inertia_moment", 'i'}, {"dash_power_rate", 'i'}, {"player_size", 'i'},
-      {"kickable_margin", 'i'}, {"kick_rand", 'i'}, {"extra_stamina", 'i'}, {"effort_max", 'i'},
-      {"effort_min", 'i'}, {"kick_power_rate", 'i'}, {"foul_detect_probability", 'i'},
-      {"catchable_area_l_stretch", 'i'},
-  };
-  return f;
-}
-
-// Size of a struct made of `fields` followed by `tail_shorts` unnamed Int16 and `tail_longs`
-// unnamed Int32, with natural alignment; fills the offset of each field.
-std::size_t layout(const std::vector<Field>& fields, std::vector<std::size_t>& offsets, std::size_t tail_longs,
-                   std::size_t tail_shorts) {
-  std::size_t off = 0;
-  offsets.clear();
-  for (const Field& f : fields) {
-    const std::size_t sz = f.type == 's' ? 2 : 4;
-    off = (off + sz - 1) / sz * sz;
-    offsets.push_back(off);
-    off += sz;
-  }
-  if (tail_longs) off = (off + 3) / 4 * 4 + 4 * tail_longs;
-  off += 2 * tail_shorts;
-  return (off + 3) / 4 * 4;  // struct alignment is 4 (it holds Int32 members)
-}
+using binary::Field;
+using binary::layout;
+using binary::player_param_fields;
+using binary::player_type_fields;
+using binary::server_param_fields;
 
 ParamRecord decode_params(const Cursor& c, std::size_t at, const std::vector<Field>& fields,
                           const std::vector<std::size_t>& offsets) {
@@ -303,9 +214,9 @@ void read_v2_v3(const Cursor& c, int version, std::string_view where, ReadOutcom
   Game& g = out.game;
   Builder b(g);
   std::vector<std::size_t> sp_off, pp_off, pt_off;
-  const std::size_t sp_size = layout(server_param_fields(), sp_off, 0, 0);
-  const std::size_t pp_size = layout(player_param_fields(), pp_off, 0, 9);
-  const std::size_t pt_size = layout(player_type_fields(), pt_off, 7, 0);
+  const std::size_t sp_size = layout(server_param_fields(), sp_off, binary::kServerParamTailLongs, binary::kServerParamTailShorts);
+  const std::size_t pp_size = layout(player_param_fields(), pp_off, binary::kPlayerParamTailLongs, binary::kPlayerParamTailShorts);
+  const std::size_t pt_size = layout(player_type_fields(), pt_off, binary::kPlayerTypeTailLongs, binary::kPlayerTypeTailShorts);
   std::size_t off = 4;
   const auto truncated = [&](std::size_t at, const char* what) {
     out.error = Error{std::string(where), at, std::string("truncated ") + what + " record"};
@@ -426,3 +337,96 @@ void read_binary(std::string_view data, Format format, std::string_view where, R
 }
 
 }  // namespace gliders::log::detail
+
+namespace gliders::log::binary {
+
+// server_params_t of rcssserver's v3 log, in struct order. Names are the server's parameter
+// names where the struct member has a plain counterpart.
+const std::vector<Field>& server_param_fields() {
+  static const std::vector<Field> f = {
+      {"goal_width", 'i'}, {"inertia_moment", 'i'}, {"player_size", 'i'}, {"player_decay", 'i'},
+      {"player_rand", 'i'}, {"player_weight", 'i'}, {"player_speed_max", 'i'}, {"player_accel_max", 'i'},
+      {"stamina_max", 'i'}, {"stamina_inc_max", 'i'}, {"recover_init", 'i'}, {"recover_dec_thr", 'i'},
+      {"recover_min", 'i'}, {"recover_dec", 'i'}, {"effort_init", 'i'}, {"effort_dec_thr", 'i'},
+      {"effort_min", 'i'}, {"effort_dec", 'i'}, {"effort_inc_thr", 'i'}, {"effort_inc", 'i'},
+      {"kick_rand", 'i'}, {"team_actuator_noise", 's'}, {"prand_factor_l", 'i'}, {"prand_factor_r", 'i'},
+      {"kick_rand_factor_l", 'i'}, {"kick_rand_factor_r", 'i'}, {"ball_size", 'i'}, {"ball_decay", 'i'},
+      {"ball_rand", 'i'}, {"ball_weight", 'i'}, {"ball_speed_max", 'i'}, {"ball_accel_max", 'i'},
+      {"dash_power_rate", 'i'}, {"kick_power_rate", 'i'}, {"kickable_margin", 'i'}, {"control_radius", 'i'},
+      {"control_radius_width", 'i'}, {"maxpower", 'i'}, {"minpower", 'i'}, {"maxmoment", 'i'},
+      {"minmoment", 'i'}, {"maxneckmoment", 'i'}, {"minneckmoment", 'i'}, {"maxneckang", 'i'},
+      {"minneckang", 'i'}, {"visible_angle", 'i'}, {"visible_distance", 'i'}, {"wind_dir", 'i'},
+      {"wind_force", 'i'}, {"wind_ang", 'i'}, {"wind_rand", 'i'}, {"kickable_area", 'i'},
+      {"catchable_area_l", 'i'}, {"catchable_area_w", 'i'}, {"catch_probability", 'i'},
+      {"goalie_max_moves", 's'}, {"ckick_margin", 'i'}, {"offside_active_area_size", 'i'},
+      {"wind_none", 's'}, {"wind_random", 's'}, {"say_coach_cnt_max", 's'}, {"say_coach_msg_size", 's'},
+      {"clang_win_size", 's'}, {"clang_define_win", 's'}, {"clang_meta_win", 's'}, {"clang_advice_win", 's'},
+      {"clang_info_win", 's'}, {"clang_mess_delay", 's'}, {"clang_mess_per_cycle", 's'}, {"half_time", 's'},
+      {"simulator_step", 's'}, {"send_step", 's'}, {"recv_step", 's'}, {"sense_body_step", 's'},
+      {"lcm_step", 's'}, {"say_msg_size", 's'}, {"hear_max", 's'}, {"hear_inc", 's'},
+      {"hear_decay", 's'}, {"catch_ban_cycle", 's'}, {"slow_down_factor", 's'}, {"use_offside", 's'},
+      {"forbid_kick_off_offside", 's'}, {"offside_kick_margin", 'i'}, {"audio_cut_dist", 'i'},
+      {"quantize_step", 'i'}, {"quantize_step_l", 'i'}, {"quantize_step_dir", 'i'},
+      {"quantize_step_dist_team_l", 'i'}, {"quantize_step_dist_team_r", 'i'},
+      {"quantize_step_dist_l_team_l", 'i'}, {"quantize_step_dist_l_team_r", 'i'},
+      {"quantize_step_dir_team_l", 'i'}, {"quantize_step_dir_team_r", 'i'}, {"coach", 's'},
+      {"coach_w_referee", 's'}, {"old_coach_hear", 's'}, {"send_vi_step", 's'},
+      {"slowness_on_top_for_left_team", 'i'}, {"slowness_on_top_for_right_team", 'i'},
+      {"keepaway_length", 'i'}, {"keepaway_width", 'i'}, {"ball_stuck_area", 'i'},
+      {"max_tackle_power", 'i'}, {"max_back_tackle_power", 'i'}, {"tackle_dist", 'i'},
+      {"tackle_back_dist", 'i'}, {"tackle_width", 'i'}, {"start_goal_l", 's'}, {"start_goal_r", 's'},
+      {"fullstate_l", 's'}, {"fullstate_r", 's'}, {"drop_ball_time", 's'}, {"synch_mode", 's'},
+      {"synch_offset", 's'}, {"synch_micro_sleep", 's'}, {"point_to_ban", 's'}, {"point_to_duration", 's'},
+  };
+  return f;
+}
+
+const std::vector<Field>& player_param_fields() {
+  static const std::vector<Field> f = {
+      {"player_types", 's'}, {"subs_max", 's'}, {"pt_max", 's'},
+      {"player_speed_max_delta_min", 'i'}, {"player_speed_max_delta_max", 'i'},
+      {"stamina_inc_max_delta_factor", 'i'}, {"player_decay_delta_min", 'i'},
+      {"player_decay_delta_max", 'i'}, {"inertia_moment_delta_factor", 'i'},
+      {"dash_power_rate_delta_min", 'i'}, {"dash_power_rate_delta_max", 'i'},
+      {"player_size_delta_factor", 'i'}, {"kickable_margin_delta_min", 'i'},
+      {"kickable_margin_delta_max", 'i'}, {"kick_rand_delta_factor", 'i'},
+      {"extra_stamina_delta_min", 'i'}, {"extra_stamina_delta_max", 'i'},
+      {"effort_max_delta_factor", 'i'}, {"effort_min_delta_factor", 'i'}, {"random_seed", 'r'},
+      {"new_dash_power_rate_delta_min", 'i'}, {"new_dash_power_rate_delta_max", 'i'},
+      {"new_stamina_inc_max_delta_factor", 'i'}, {"kick_power_rate_delta_min", 'i'},
+      {"kick_power_rate_delta_max", 'i'}, {"foul_detect_probability_delta_factor", 'i'},
+      {"catchable_area_l_stretch_min", 'i'}, {"catchable_area_l_stretch_max", 'i'},
+      {"sparelong10", 'i'}, {"allow_mult_default_type", 's'},
+  };
+  return f;
+}
+
+const std::vector<Field>& player_type_fields() {
+  static const std::vector<Field> f = {
+      {"id", 's'}, {"player_speed_max", 'i'}, {"stamina_inc_max", 'i'}, {"player_decay", 'i'},
+      {"inertia_moment", 'i'}, {"dash_power_rate", 'i'}, {"player_size", 'i'},
+      {"kickable_margin", 'i'}, {"kick_rand", 'i'}, {"extra_stamina", 'i'}, {"effort_max", 'i'},
+      {"effort_min", 'i'}, {"kick_power_rate", 'i'}, {"foul_detect_probability", 'i'},
+      {"catchable_area_l_stretch", 'i'},
+  };
+  return f;
+}
+
+// Size of a struct made of `fields` followed by `tail_shorts` unnamed Int16 and `tail_longs`
+// unnamed Int32, with natural alignment; fills the offset of each field.
+std::size_t layout(const std::vector<Field>& fields, std::vector<std::size_t>& offsets, std::size_t tail_longs,
+                   std::size_t tail_shorts) {
+  std::size_t off = 0;
+  offsets.clear();
+  for (const Field& f : fields) {
+    const std::size_t sz = f.type == 's' ? 2 : 4;
+    off = (off + sz - 1) / sz * sz;
+    offsets.push_back(off);
+    off += sz;
+  }
+  if (tail_longs) off = (off + 3) / 4 * 4 + 4 * tail_longs;
+  off += 2 * tail_shorts;
+  return (off + 3) / 4 * 4;  // struct alignment is 4 (it holds Int32 members)
+}
+
+}  // namespace gliders::log::binary

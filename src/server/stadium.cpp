@@ -22,6 +22,7 @@
 #include "gliders/log/monitor_json.h"
 #include "gliders/log/rcg.h"
 #include "gliders/log/rcg_writer.h"
+#include "gliders/server/binary_monitor.h"
 #include "gliders/server/compression.h"
 #include "gliders/sim/referee.h"
 #include "gliders/sim/sensors.h"
@@ -166,6 +167,11 @@ struct Stadium::Impl {
     const int level = it == conns.end() ? -1 : it->second.comp_level;
     s.outgoing_.push_back(Datagram{ep, std::move(text), from_shared_port, level});
   }
+  void send_binary(Endpoint ep, std::string bytes) {
+    s.outgoing_.push_back(Datagram{.to = ep, .text = std::move(bytes), .binary = true});
+  }
+  /// Protocols 1 and 2: dispinfo_t / dispinfo_t2 records (binary_monitor.h).
+  static bool binary_monitor(const Conn& c) { return c.kind == ClientKind::Monitor && c.version >= 1 && c.version < 3; }
   /// The next command of `c`'s inbox as text: inflated when the client compresses (an
   /// undecodable datagram is dropped, as rcssserver does), trailing NUL/newline removed.
   bool next_command(Conn& c, std::string& text) {
@@ -197,6 +203,9 @@ struct Stadium::Impl {
     const auto it = conns.find(m);
     if (it != conns.end() && json_monitor(it->second))
       send(m, log::monitor_msg_json(w().time, w().stoppage_time, 1, text));
+    else if (it != conns.end() && binary_monitor(it->second))
+      send_binary(m, it->second.version < 2 ? binary_monitor::msg_v1(binary_monitor::kMsgBoard, text)
+                                            : binary_monitor::msg_v2(binary_monitor::kMsgBoard, text));
     else
       send(m, "(msg " + std::to_string(w().time) + " 1 \"" + text + "\")");
   }
@@ -371,6 +380,12 @@ struct Stadium::Impl {
       if (json_monitor(c)) {
         if (json.empty()) json = log::monitor_show_json(f, sim::play_mode_name(W.mode), team_record());
         send(m, json);
+        continue;
+      }
+      if (binary_monitor(c)) {
+        const int pm = static_cast<int>(W.mode);
+        send_binary(m, c.version < 2 ? binary_monitor::show_v1(f, pm, team_record())
+                                     : binary_monitor::show_v2(f, pm, team_record()));
         continue;
       }
       const int v = c.version >= 5 ? 6 : c.version >= 4 ? 5 : 4;
@@ -569,8 +584,8 @@ struct Stadium::Impl {
 
   /// Stadium::parseMonitorInit: `(dispinit)` (protocol 1) or `(dispinit version V)`; false if
   /// the text is neither (it then goes on as a player init). rcssserver serves protocols 1, 2
-  /// (binary), 3-5 (text) and -1 (JSON); we serve the text ones and answer the others as it
-  /// answers an unknown version.
+  /// (binary, binary_monitor.h), 3-5 (text) and -1 (JSON, over WebSocket here as in rcssserver
+  /// 20); any other version is answered as it answers an unknown one.
   bool monitor_init(Endpoint ep, std::string_view text) {
     const std::string msg(text);
     double version = 1.0;
@@ -582,12 +597,22 @@ struct Stadium::Impl {
     }
     // -1 is JSON, served over WebSocket only (rcssserver 20; 19.0.0 has no JSON monitor).
     const bool json = version == -1.0 && websockets.count(ep) != 0;
-    if (!json && !(version >= 3.0 && version < 6.0)) {  // (int)version in 3..5 (NaN fails too)
+    if (!json && !(version >= 1.0 && version < 6.0)) {  // (int)version in 1..5 (NaN fails too)
       send(ep, "(error illegal_client_version)");
       return true;
     }
     accept(ep, ClientKind::Monitor, static_cast<int>(monitors.size()), version);
     monitors.push_back(ep);
+    if (version < 3.0) {
+      // v1 gets shows only; v2 the parameter records first (InitSenderMonitorV2).
+      if (version >= 2.0) {
+        send_binary(ep, binary_monitor::server_params_v2(w().sp));
+        send_binary(ep, binary_monitor::player_params_v2(w().pp));
+        for (int i = 0; i < w().num_types; ++i)
+          send_binary(ep, binary_monitor::player_type_v2(w().types[static_cast<std::size_t>(i)]));
+      }
+      return true;
+    }
     const auto params = [json](std::string message) {
       if (!json) return message;
       auto j = log::param_message_json(message);

@@ -132,7 +132,7 @@ struct UdpServer::Impl {
         auto sh = shared_of.find(d.to);
         s = sh == shared_of.end() ? &player : sh->second;
       }
-      d.text.push_back('\0');
+      if (!d.binary) d.text.push_back('\0');
       // The NUL is part of what rcssserver compresses (RemoteClient::send writes len + 1).
       if (d.compression >= 0) d.text = compress_datagram(d.text, d.compression);
       asio::error_code ec;

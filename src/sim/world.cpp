@@ -92,7 +92,9 @@ void init_world(World& w, const ServerParams& sp, const PlayerParams& pp,
     p.side = side_of_index(i);
     p.unum = unum_of_index(i);
     p.pos = parking_position(i);
-    p.body = p.pending_body = (p.side == kLeft ? 0.0 : 180.0);
+    // Both sides start facing 0 (recorded: rcssserver 19 shows every right player, connected or
+    // not, moved or not, with body 0 before the kick-off).
+    p.body = p.pending_body = 0.0;
     p.arm_timer = sp.point_to_duration;
     p.stamina = sp.stamina_max;
     p.effort = w.types[0].effort_max;
@@ -136,7 +138,7 @@ void connect_player(World& w, int index, bool goalie, double version) {
   p.version = version;
   p.pos = parking_position(index);
   p.vel = p.acc = {};
-  p.body = p.pending_body = (p.side == kLeft ? 0.0 : 180.0);
+  p.body = p.pending_body = 0.0;  // as init_world: 0 on both sides
   p.neck = p.pending_neck = 0.0;
   p.view_width = ViewWidth::Normal;
   p.view_quality = ViewQuality::High;

@@ -190,11 +190,22 @@ TEST(Datagrams, MissingNulIsWarnedAboutOnTheNetwork) {
 
 TEST(Monitor, InitVersions) {
   Stadium st(quiet());
-  // Protocols 1, 2 (binary) and -1 (JSON) are not served here; other versions are unknown
-  // to rcssserver too. Both get the server's answer to a version without a serializer.
-  for (const char* init : {"(dispinit)", "(dispinit version 1)", "(dispinit version 2)", "(dispinit version 6)",
-                           "(dispinit version 0.5)", "(dispinit version -1)"})
+  // -1 (JSON) is served over WebSocket only; other versions are unknown to rcssserver too.
+  // Both get the server's answer to a version without a serializer.
+  for (const char* init : {"(dispinit version 6)", "(dispinit version 0.5)", "(dispinit version -1)"})
     EXPECT_EQ(connect(st, 3, init), std::vector<std::string>{"(error illegal_client_version)"}) << init;
+  // Binary protocol 1 gets shows only (none before the next step); 2 first its parameter
+  // records: dispinfo_t2 PARAM_MODE, PPARAM_MODE, one PT_MODE per type (binary_monitor.h).
+  for (const char* init : {"(dispinit)", "(dispinit version 1)"}) EXPECT_TRUE(connect(st, 4, init).empty()) << init;
+  st.receive(5, ServerPort::Player, false, "(dispinit version 2)");
+  st.receive_phase();
+  const auto v2 = to(st.take_outgoing(), 5);
+  ASSERT_EQ(v2.size(), 20u);
+  for (std::size_t i = 0; i < v2.size(); ++i) {
+    EXPECT_TRUE(v2[i].binary);
+    ASSERT_EQ(v2[i].text.size(), 2056u);
+    EXPECT_EQ(v2[i].text[1], i == 0 ? 8 : i == 1 ? 9 : 7) << i;
+  }
   // Not a monitor init at all: the player init parser answers.
   EXPECT_EQ(connect(st, 3, "(dispinit foo)"), std::vector<std::string>{"(error unknown_command)"});
   EXPECT_EQ(connect(st, 3, "(init)"), std::vector<std::string>{"(error unknown_command)"});

@@ -46,6 +46,8 @@ struct Datagram {
   /// zlib level the client asked for with `(compression N)` (compression.h), -1 = plain.
   /// The UDP runner compresses; the in-process fast mode hands the plain text over.
   int compression = -1;
+  /// A binary record (v1/v2 monitors, binary_monitor.h): sent as is, without the NUL.
+  bool binary = false;
 };
 
 enum class ClientKind : std::uint8_t { None, Player, OnlineCoach, Trainer, Monitor };
