@@ -43,7 +43,7 @@ get_filename_component(GLIDERS_DEFAULT_REFERENCE "${CMAKE_SOURCE_DIR}/../shared/
 set(GLIDERS_REFERENCE "${GLIDERS_DEFAULT_REFERENCE}" CACHE PATH "The real rcssserver, helios-base and librcsc tools")
 add_executable(app_real_server_e2e_test real_server_e2e_test.cpp rcg_tools_e2e_test.cpp reference_support.cpp
                udp_proxy.cpp ${CMAKE_SOURCE_DIR}/tests/tournament/e2e_support.cpp)
-target_include_directories(app_real_server_e2e_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/tournament)
+target_include_directories(app_real_server_e2e_test PRIVATE ${CMAKE_SOURCE_DIR}/tests/tournament ${CMAKE_SOURCE_DIR}/tests/server)
 target_link_libraries(app_real_server_e2e_test PRIVATE gliders_log SQLite::SQLite3 GTest::gtest_main Threads::Threads
                       gliders_warnings)
 target_compile_definitions(app_real_server_e2e_test PRIVATE GLIDERS_BIN="$<TARGET_FILE:gliders>"

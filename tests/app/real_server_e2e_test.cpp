@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -26,6 +27,7 @@
 #include "e2e_support.h"
 #include "gliders/log/rcg.h"
 #include "reference_support.h"
+#include "binary_monitor_support.h"
 #include "udp_proxy.h"
 
 namespace fs = std::filesystem;
@@ -354,4 +356,55 @@ TEST(RealServerE2E, OnlineCoachRunsOnlyTheFirstCommandOfADatagramOnBothServers) 
       {"(ok team_names (team l A))\n"}, {"(ok eye on)"}, {"(ok eye off)"}, {"(ok team_names (team l A))\n"}};
   EXPECT_EQ(seen[0], expected) << "the real server's replies changed";
   EXPECT_EQ(seen[1], seen[0]) << "our server differs from the real one";
+}
+
+// Binary monitors (protocols 1 and 2): the scene of scripts/record_binary_monitor.py on the real
+// server and on ours, records compared where rcssserver defines their bytes; the real server's
+// also against tests/data/binary-monitor (what the unit test checks ours against).
+TEST(RealServerE2E, BinaryMonitorsGetTheSameRecordsOnBothServers) {
+  std::string why;
+  const auto ref = e2e::reference_dir(why);
+  if (!ref) GTEST_SKIP() << why;
+  if (std::system("python3 -c 'import socket' >/dev/null 2>&1") != 0) GTEST_SKIP() << "python3 is absent";
+  TempDir tmp("binary-monitor");
+  const auto view = e2e::reference_view(*ref, tmp.path / "ref", why);
+  ASSERT_TRUE(view) << why;
+  namespace bm = gliders::server::binary_monitor_test;
+  std::vector<std::vector<bm::Record>> seen;
+  for (bool real : {true, false}) {
+    const int port = e2e::free_ports(27000 + static_cast<int>(getpid() % 500) * 6, 3, false);
+    ASSERT_GT(port, 0);
+    std::vector<std::string> server = real ? std::vector<std::string>{"/bin/sh", (*view / "rcssserver").string()}
+                                           : std::vector<std::string>{GLIDERS_BIN, "server", "--quiet"};
+    for (const auto& o : {"server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(port + 1),
+                          "server::olcoach_port=" + std::to_string(port + 2), std::string("server::game_logging=false"),
+                          std::string("server::text_logging=false"), std::string("player::random_seed=42")})
+      server.push_back(o);
+    e2e::Session srv(e2e::start(server, tmp.path / (real ? "real.out" : "ours.out"), true));
+    ASSERT_TRUE(e2e::wait_udp_bound(port, std::chrono::seconds(15)));
+    const fs::path out = tmp.path / (real ? "real.bin" : "ours.bin");
+    const pid_t rec = e2e::start({"python3", GLIDERS_SOURCE_DIR "/scripts/record_binary_monitor.py",
+                                  std::to_string(port), out.string()},
+                                 tmp.path / "record.out");
+    const int st = e2e::wait_bounded(rec, std::chrono::seconds(30));
+    ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << e2e::read_text(tmp.path / "record.out");
+    seen.push_back(bm::read_recording(out.string()));
+  }
+  const auto committed = bm::read_recording(GLIDERS_SOURCE_DIR "/tests/data/binary-monitor/rcssserver-19-scene.bin.gz");
+  for (const auto* other : {&seen[1], &committed}) {
+    // Compare by (protocol, mode) in order: the number of shows in a time window may differ.
+    std::map<std::pair<int, int>, std::vector<const bm::Record*>> a, b;
+    for (const auto& r : seen[0]) a[{r.protocol, r.mode()}].push_back(&r);
+    for (const auto& r : *other) b[{r.protocol, r.mode()}].push_back(&r);
+    ASSERT_EQ(a.size(), b.size()) << (other == &committed ? "the recording" : "ours");
+    for (const auto& [key, list] : a) {
+      ASSERT_FALSE(b[key].empty()) << key.first << "/" << key.second;
+      const std::size_t n = key.second == 1 ? 1 : list.size();  // shows: the first (same scene)
+      ASSERT_GE(b[key].size(), n);
+      for (std::size_t i = 0; i < n; ++i)
+        bm::expect_same(*list[i], b[key][i]->bytes,
+                        (other == &committed ? "recording " : "ours ") + std::to_string(key.first) + "/" +
+                            std::to_string(key.second) + " #" + std::to_string(i));
+    }
+  }
 }
