@@ -702,3 +702,51 @@ TEST(OnlineCoach, GoalieTypeChangeRepliesAsRecorded) {
 
 }  // namespace
 }  // namespace gliders::server
+
+namespace gliders::server {
+namespace {
+
+// Recorded from the real rcssserver 19.0.0: a right player (B 1, A 1 connected first, default
+// options) faces +x before the kick-off, like the left team: its first see shows the right
+// flags. The spec (§0, "initial body direction is π") says otherwise; the recording wins.
+TEST(RightTeam, FacesPlusXBeforeTheKickOffAsRecorded) {
+  Stadium st(quiet());
+  connect(st, 1, "(init A (version 19))");
+  connect(st, 2, "(init B (version 19))");
+  std::string see;
+  for (int t = 0; t < 300 && see.empty(); ++t) {
+    st.tick();
+    if (st.thinking()) st.end_think();
+    for (const auto& d : to(st.take_outgoing(), 2))
+      if (starts(d.text, "(see ")) see = d.text;
+  }
+  // Objects between flag_chg_far_length and flag_chg_too_far_length carry the change values
+  // by a random draw: compared without them.
+  const auto without_changes = [](const std::string& text) {
+    std::string out;
+    std::size_t i = 0;
+    while (i < text.size()) {
+      const std::size_t name_end = text.find(") ", i);
+      if (name_end == std::string::npos) {
+        out += text.substr(i);
+        break;
+      }
+      const std::size_t close = text.find(')', name_end + 1);
+      out += text.substr(i, name_end + 1 - i);
+      std::string nums = text.substr(name_end + 1, close - name_end - 1);  // " d dir [dchg dirchg]"
+      int fields = 0;
+      std::size_t cut = nums.size();
+      for (std::size_t k = 0; k < nums.size(); ++k)
+        if (nums[k] == ' ' && ++fields == 3) cut = k;
+      out += nums.substr(0, cut) + ")";
+      i = close + 1;
+    }
+    return out;
+  };
+  const std::string recorded =
+      "(see 0 ((f r t) 49.4 3) ((f r b) 86.5 55) ((f g r b) 66 42) ((g r) 61.6 37) ((f g r t) 58 31) ((f p r c) 49.4 48) ((f p r t) 37 27) ((f t r 10) 7.3 -16 0 0) ((f t r 20) 17.1 -7 0 0) ((f t r 30) 27.1 -4) ((f t r 40) 37 -3) ((f t r 50) 47 -2) ((f b r 50) 89.1 58) ((f r 0) 66 34) ((f r t 10) 60.9 26) ((f r t 20) 56.8 17) ((f r t 30) 55.1 7) ((f r b 10) 72.2 41) ((f r b 20) 79 46) ((f r b 30) 86.5 51))";
+  EXPECT_EQ(without_changes(see), without_changes(recorded)) << see;
+}
+
+}  // namespace
+}  // namespace gliders::server
