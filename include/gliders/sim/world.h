@@ -121,7 +121,7 @@ struct Player {
   int kick_cycles = 0;    ///< "k" flag / KICK bit timer (1 after a kick command)
   int tackle_cycles = 0;  ///< freeze after a tackle (tackle_cycles param)
   int foul_cycles = 0;    ///< freeze of a fouled player (foul_cycles param)
-  int dash_cycles = 0;    ///< 1 after a dash, -1 two steps on; >= 0 is "dashed" for the foul referee
+  int dash_cycles = 0;    ///< "dashed recently" for the foul referee
   int catch_ban = 0;      ///< cycles until the next legal catch
   int moves_since_catch = 0;  ///< goalie moves since the last catch (goalie_max_moves)
   std::uint32_t state = 0;    ///< live state bits (namespace state); transient bits are
