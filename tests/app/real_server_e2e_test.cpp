@@ -391,11 +391,12 @@ TEST(RealServerE2E, BinaryMonitorsGetTheSameRecordsOnBothServers) {
     seen.push_back(bm::read_recording(out.string()));
   }
   const auto committed = bm::read_recording(GLIDERS_SOURCE_DIR "/tests/data/binary-monitor/rcssserver-19-scene.bin.gz");
-  for (const auto* other : {&seen[1], &committed}) {
+  const std::vector<bm::Record>* others[] = {&seen[1], &committed};
+  for (const std::vector<bm::Record>* other : others) {
     // Compare by (protocol, mode) in order: the number of shows in a time window may differ.
     std::map<std::pair<int, int>, std::vector<const bm::Record*>> a, b;
-    for (const auto& r : seen[0]) a[{r.protocol, r.mode()}].push_back(&r);
-    for (const auto& r : *other) b[{r.protocol, r.mode()}].push_back(&r);
+    for (const auto& r : seen[0]) a[std::make_pair(r.protocol, r.mode())].push_back(&r);
+    for (const auto& r : *other) b[std::make_pair(r.protocol, r.mode())].push_back(&r);
     ASSERT_EQ(a.size(), b.size()) << (other == &committed ? "the recording" : "ours");
     for (const auto& [key, list] : a) {
       ASSERT_FALSE(b[key].empty()) << key.first << "/" << key.second;
