@@ -13,9 +13,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <memory>
 #include <regex>
 #include <set>
 #include <thread>
@@ -25,6 +27,7 @@
 #include "e2e_support.h"
 #include "gliders/log/rcg.h"
 #include "reference_support.h"
+#include "binary_monitor_support.h"
 #include "udp_proxy.h"
 
 namespace fs = std::filesystem;
@@ -251,7 +254,7 @@ class ProbeClient {
       if (n <= 0) continue;
       to_ = from;
       std::string t(buf, static_cast<std::size_t>(n));
-      while (!t.empty() && (t.back() == '\0' || t.back() == '\n')) t.pop_back();
+      while (!t.empty() && t.back() == '\0') t.pop_back();
       for (const char* periodic : {"(see_global", "(hear", "(player_type", "(server_param", "(player_param",
                                    "(sense_body", "(see ", "(change_player_type", "(clang", "(ok clang"})
         if (t.rfind(periodic, 0) == 0) t.clear();
@@ -267,10 +270,16 @@ class ProbeClient {
 
 // The replies of a server on `port` to an online coach's multi-command datagrams (a player of
 // team A connected first, as the coach's init needs).
-std::vector<std::vector<std::string>> online_coach_replies(int port, const std::vector<std::string>& datagrams) {
-  ProbeClient player(port), coach(port + 2);
-  player.send("(init A (version 19))");
-  player.replies(300);
+std::vector<std::vector<std::string>> online_coach_replies(int port, const std::vector<std::string>& datagrams,
+                                                           int players = 1) {
+  std::vector<std::unique_ptr<ProbeClient>> team;
+  for (int i = 0; i < players; ++i) {
+    team.push_back(std::make_unique<ProbeClient>(port));
+    // With several players the first is the goalie (unum 1).
+    team.back()->send(players > 1 && i == 0 ? "(init A (version 19) (goalie))" : "(init A (version 19))");
+    team.back()->replies(300);
+  }
+  ProbeClient coach(port + 2);
   coach.send("(init A (version 19))");
   coach.replies(300);
   std::vector<std::vector<std::string>> out;
@@ -281,11 +290,57 @@ std::vector<std::vector<std::string>> online_coach_replies(int port, const std::
   return out;
 }
 
+// The replies to `datagrams` of an online coach on the real server and on ours (a fresh server
+// each, no logs): {real, ours}.
+std::vector<std::vector<std::vector<std::string>>> coach_replies_on_both(const fs::path& view, const fs::path& dir,
+                                                                        const std::vector<std::string>& datagrams,
+                                                                        int players) {
+  std::vector<std::vector<std::vector<std::string>>> seen;
+  for (bool real : {true, false}) {
+    const int port = e2e::free_ports(27000 + static_cast<int>(getpid() % 500) * 6, 3, false);
+    if (port <= 0) return {};
+    std::vector<std::string> server = real ? std::vector<std::string>{"/bin/sh", (view / "rcssserver").string()}
+                                           : std::vector<std::string>{GLIDERS_BIN, "server", "--quiet"};
+    for (const auto& o : {"server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(port + 1),
+                          "server::olcoach_port=" + std::to_string(port + 2), std::string("server::game_logging=false"),
+                          std::string("server::text_logging=false")})
+      server.push_back(o);
+    e2e::Session srv(e2e::start(server, dir / (real ? "real.out" : "ours.out"), true));
+    if (!e2e::wait_udp_bound(port + 2, std::chrono::seconds(15))) return {};
+    seen.push_back(online_coach_replies(port, datagrams, players));
+  }
+  return seen;
+}
+
 }  // namespace
 
+// Protocol gap "the goalie type-change warning": rcssserver counts a player under a type only
+// once substituted (Team::substitute, old type -1 before), so the goalie's change to type 0 is
+// refused while another player was substituted to 0 and accepted once that one moved on.
+// Recorded from the real server before the kick-off, compared with ours reply by reply.
+TEST(RealServerE2E, GoalieTypeChangesGetTheSameRepliesOnBothServers) {
+  std::string why;
+  const auto ref = e2e::reference_dir(why);
+  if (!ref) GTEST_SKIP() << why;
+  TempDir tmp("goalie-types");
+  const auto view = e2e::reference_view(*ref, tmp.path / "ref", why);
+  ASSERT_TRUE(view) << why;
+  const std::vector<std::string> datagrams = {
+      "(change_player_type 2 0)", "(change_player_type 1 0)", "(change_player_type 2 3)", "(change_player_type 1 0)",
+      "(change_player_type 1 0)", "(change_player_type 3 3)", "(change_player_type 1 5)", "(change_player_type 1 goalie)"};
+  const auto seen = coach_replies_on_both(*view, tmp.path, datagrams, 3);
+  ASSERT_EQ(seen.size(), 2u) << "a server did not start";
+  const std::vector<std::vector<std::string>> expected = {
+      {"(ok change_player_type 2 0)"}, {"(warning max_of_that_type_on_field)"}, {"(ok change_player_type 2 3)"},
+      {"(ok change_player_type 1 0)"}, {"(ok change_player_type 1 0)"},        {"(warning max_of_that_type_on_field)"},
+      {"(ok change_player_type 1 5)"}, {"(error goalie_already_exists)"}};
+  EXPECT_EQ(seen[0], expected) << "the real server's replies changed";
+  EXPECT_EQ(seen[1], seen[0]) << "our server differs from the real one";
+}
+
 // Protocol gap: rcssserver runs only the first command of an online coach's datagram. Recorded
-// from the real server here and compared with ours, datagram by datagram (the replies' text up
-// to a trailing newline, which the real server puts after team_names).
+// from the real server here and compared with ours, datagram by datagram, byte for byte but the
+// final NUL (team_names ends in a newline on both).
 TEST(RealServerE2E, OnlineCoachRunsOnlyTheFirstCommandOfADatagramOnBothServers) {
   std::string why;
   const auto ref = e2e::reference_dir(why);
@@ -295,7 +350,27 @@ TEST(RealServerE2E, OnlineCoachRunsOnlyTheFirstCommandOfADatagramOnBothServers) 
   ASSERT_TRUE(view) << why;
   const std::vector<std::string> datagrams = {"(team_names)(eye on)", "(eye on)(team_names)", "(eye off) (team_names)",
                                               "(team_names)"};
-  std::vector<std::vector<std::vector<std::string>>> seen;
+  const auto seen = coach_replies_on_both(*view, tmp.path, datagrams, 1);
+  ASSERT_EQ(seen.size(), 2u) << "a server did not start";
+  const std::vector<std::vector<std::string>> expected = {
+      {"(ok team_names (team l A))\n"}, {"(ok eye on)"}, {"(ok eye off)"}, {"(ok team_names (team l A))\n"}};
+  EXPECT_EQ(seen[0], expected) << "the real server's replies changed";
+  EXPECT_EQ(seen[1], seen[0]) << "our server differs from the real one";
+}
+
+// Binary monitors (protocols 1 and 2): the scene of scripts/record_binary_monitor.py on the real
+// server and on ours, records compared where rcssserver defines their bytes; the real server's
+// also against tests/data/binary-monitor (what the unit test checks ours against).
+TEST(RealServerE2E, BinaryMonitorsGetTheSameRecordsOnBothServers) {
+  std::string why;
+  const auto ref = e2e::reference_dir(why);
+  if (!ref) GTEST_SKIP() << why;
+  if (std::system("python3 -c 'import socket' >/dev/null 2>&1") != 0) GTEST_SKIP() << "python3 is absent";
+  TempDir tmp("binary-monitor");
+  const auto view = e2e::reference_view(*ref, tmp.path / "ref", why);
+  ASSERT_TRUE(view) << why;
+  namespace bm = gliders::server::binary_monitor_test;
+  std::vector<std::vector<bm::Record>> seen;
   for (bool real : {true, false}) {
     const int port = e2e::free_ports(27000 + static_cast<int>(getpid() % 500) * 6, 3, false);
     ASSERT_GT(port, 0);
@@ -303,14 +378,34 @@ TEST(RealServerE2E, OnlineCoachRunsOnlyTheFirstCommandOfADatagramOnBothServers) 
                                            : std::vector<std::string>{GLIDERS_BIN, "server", "--quiet"};
     for (const auto& o : {"server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(port + 1),
                           "server::olcoach_port=" + std::to_string(port + 2), std::string("server::game_logging=false"),
-                          std::string("server::text_logging=false")})
+                          std::string("server::text_logging=false"), std::string("player::random_seed=42")})
       server.push_back(o);
     e2e::Session srv(e2e::start(server, tmp.path / (real ? "real.out" : "ours.out"), true));
-    ASSERT_TRUE(e2e::wait_udp_bound(port + 2, std::chrono::seconds(15)));
-    seen.push_back(online_coach_replies(port, datagrams));
+    ASSERT_TRUE(e2e::wait_udp_bound(port, std::chrono::seconds(15)));
+    const fs::path out = tmp.path / (real ? "real.bin" : "ours.bin");
+    const pid_t rec = e2e::start({"python3", GLIDERS_SOURCE_DIR "/scripts/record_binary_monitor.py",
+                                  std::to_string(port), out.string()},
+                                 tmp.path / "record.out");
+    const int st = e2e::wait_bounded(rec, std::chrono::seconds(30));
+    ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << e2e::read_text(tmp.path / "record.out");
+    seen.push_back(bm::read_recording(out.string()));
   }
-  const std::vector<std::vector<std::string>> expected = {
-      {"(ok team_names (team l A))"}, {"(ok eye on)"}, {"(ok eye off)"}, {"(ok team_names (team l A))"}};
-  EXPECT_EQ(seen[0], expected) << "the real server's replies changed";
-  EXPECT_EQ(seen[1], seen[0]) << "our server differs from the real one";
+  const auto committed = bm::read_recording(GLIDERS_SOURCE_DIR "/tests/data/binary-monitor/rcssserver-19-scene.bin.gz");
+  const std::vector<bm::Record>* others[] = {&seen[1], &committed};
+  for (const std::vector<bm::Record>* other : others) {
+    // Compare by (protocol, mode) in order: the number of shows in a time window may differ.
+    std::map<std::pair<int, int>, std::vector<const bm::Record*>> a, b;
+    for (const auto& r : seen[0]) a[std::make_pair(r.protocol, r.mode())].push_back(&r);
+    for (const auto& r : *other) b[std::make_pair(r.protocol, r.mode())].push_back(&r);
+    ASSERT_EQ(a.size(), b.size()) << (other == &committed ? "the recording" : "ours");
+    for (const auto& [key, list] : a) {
+      ASSERT_FALSE(b[key].empty()) << key.first << "/" << key.second;
+      const std::size_t n = key.second == 1 ? 1 : list.size();  // shows: the first (same scene)
+      ASSERT_GE(b[key].size(), n);
+      for (std::size_t i = 0; i < n; ++i)
+        bm::expect_same(*list[i], b[key][i]->bytes,
+                        (other == &committed ? "recording " : "ours ") + std::to_string(key.first) + "/" +
+                            std::to_string(key.second) + " #" + std::to_string(i));
+    }
+  }
 }

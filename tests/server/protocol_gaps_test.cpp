@@ -140,7 +140,7 @@ TEST(Compression, CoachesAndMonitors) {
   EXPECT_EQ(r[0].compression, -1);
   r = say(st, 5, zipped("(team_names)"), ServerPort::OnlineCoach);
   ASSERT_EQ(r.size(), 1u);
-  EXPECT_EQ(r[0].text, "(ok team_names (team l A))");
+  EXPECT_EQ(r[0].text, "(ok team_names (team l A))\n");
   EXPECT_EQ(r[0].compression, 3);
 
   connect(st, 6, "(init (version 19))", ServerPort::Trainer);
@@ -190,11 +190,22 @@ TEST(Datagrams, MissingNulIsWarnedAboutOnTheNetwork) {
 
 TEST(Monitor, InitVersions) {
   Stadium st(quiet());
-  // Protocols 1, 2 (binary) and -1 (JSON) are not served here; other versions are unknown
-  // to rcssserver too. Both get the server's answer to a version without a serializer.
-  for (const char* init : {"(dispinit)", "(dispinit version 1)", "(dispinit version 2)", "(dispinit version 6)",
-                           "(dispinit version 0.5)", "(dispinit version -1)"})
+  // -1 (JSON) is served over WebSocket only; other versions are unknown to rcssserver too.
+  // Both get the server's answer to a version without a serializer.
+  for (const char* init : {"(dispinit version 6)", "(dispinit version 0.5)", "(dispinit version -1)"})
     EXPECT_EQ(connect(st, 3, init), std::vector<std::string>{"(error illegal_client_version)"}) << init;
+  // Binary protocol 1 gets shows only (none before the next step); 2 first its parameter
+  // records: dispinfo_t2 PARAM_MODE, PPARAM_MODE, one PT_MODE per type (binary_monitor.h).
+  for (const char* init : {"(dispinit)", "(dispinit version 1)"}) EXPECT_TRUE(connect(st, 4, init).empty()) << init;
+  st.receive(5, ServerPort::Player, false, "(dispinit version 2)");
+  st.receive_phase();
+  const auto v2 = to(st.take_outgoing(), 5);
+  ASSERT_EQ(v2.size(), 20u);
+  for (std::size_t i = 0; i < v2.size(); ++i) {
+    EXPECT_TRUE(v2[i].binary);
+    ASSERT_EQ(v2[i].text.size(), 2056u);
+    EXPECT_EQ(v2[i].text[1], i == 0 ? 8 : i == 1 ? 9 : 7) << i;
+  }
   // Not a monitor init at all: the player init parser answers.
   EXPECT_EQ(connect(st, 3, "(dispinit foo)"), std::vector<std::string>{"(error unknown_command)"});
   EXPECT_EQ(connect(st, 3, "(init)"), std::vector<std::string>{"(error unknown_command)"});
@@ -615,13 +626,126 @@ TEST(OnlineCoach, RunsOnlyTheFirstCommandOfADatagram) {
   connect(st, 1, "(init A (version 19))");
   connect(st, 5, "(init A (version 19))", ServerPort::OnlineCoach);
   EXPECT_EQ(texts(say(st, 5, "(team_names)(eye on)", ServerPort::OnlineCoach)),
-            std::vector<std::string>{"(ok team_names (team l A))"});
+            std::vector<std::string>{"(ok team_names (team l A))\n"});
   EXPECT_EQ(texts(say(st, 5, "(eye on)(team_names)", ServerPort::OnlineCoach)), std::vector<std::string>{"(ok eye on)"});
   EXPECT_EQ(texts(say(st, 5, "(eye off) (team_names)", ServerPort::OnlineCoach)),
             std::vector<std::string>{"(ok eye off)"});
   // A single command is unaffected.
   EXPECT_EQ(texts(say(st, 5, "(team_names)", ServerPort::OnlineCoach)),
-            std::vector<std::string>{"(ok team_names (team l A))"});
+            std::vector<std::string>{"(ok team_names (team l A))\n"});
+}
+
+}  // namespace
+}  // namespace gliders::server
+
+namespace gliders::server {
+namespace {
+
+// ------------------------------------------------------------------ referee hear stamps
+// Recorded (shared/fixtures/transcripts, player 2): the free kick that ends a foul stoppage is
+// called at 66,31 and heard as "(hear 66 referee free_kick_r)", though the clock then moves
+// to 67; likewise "(hear 379 ...)" and "(hear 404 ...)". The stamp is the call's cycle.
+TEST(RefereeHear, TheCallThatEndsAStoppageIsStampedWithItsCycle) {
+  Stadium st(quiet());
+  connect(st, 1, "(init A (version 19))");
+  connect(st, 2, "(init B (version 19))");
+  st.kick_off();
+  sim::World& W = st.world_mut();
+  W.time = 66;
+  W.mode = PlayMode::FoulCharge_l;
+  W.referee.after_foul_time = 30;  // the next step ends the stoppage
+  st.take_outgoing();
+  std::vector<std::string> heard;
+  for (int t = 0; t < 200 && W.mode == PlayMode::FoulCharge_l; ++t) {
+    st.tick();
+    if (st.thinking()) st.end_think();
+  }
+  ASSERT_EQ(W.mode, PlayMode::FreeKick_r);
+  EXPECT_EQ(W.time, 67);
+  for (const auto& d : to(st.take_outgoing(), 1))
+    if (starts(d.text, "(hear ")) heard.push_back(d.text);
+  EXPECT_EQ(heard, std::vector<std::string>{"(hear 66 referee free_kick_r)"});
+}
+
+}  // namespace
+}  // namespace gliders::server
+
+namespace gliders::server {
+namespace {
+
+// Recorded from the real rcssserver 19.0.0 (tests/app/real_server_e2e_test.cpp runs the same
+// datagrams on both servers): three players of A (unum 1 the goalie) and A's online coach,
+// before the kick-off. A player counts under a type only once substituted, so the goalie's
+// change to type 0 is refused while unum 2 holds type 0 and accepted once it moved on.
+TEST(OnlineCoach, GoalieTypeChangeRepliesAsRecorded) {
+  Stadium st(quiet());
+  connect(st, 1, "(init A (version 19) (goalie))");
+  connect(st, 2, "(init A (version 19))");
+  connect(st, 3, "(init A (version 19))");
+  connect(st, 5, "(init A (version 19))", ServerPort::OnlineCoach);
+  const std::vector<std::pair<std::string, std::string>> recorded = {
+      {"(change_player_type 2 0)", "(ok change_player_type 2 0)"},
+      {"(change_player_type 1 0)", "(warning max_of_that_type_on_field)"},
+      {"(change_player_type 2 3)", "(ok change_player_type 2 3)"},
+      {"(change_player_type 1 0)", "(ok change_player_type 1 0)"},
+      {"(change_player_type 1 0)", "(ok change_player_type 1 0)"},
+      {"(change_player_type 3 3)", "(warning max_of_that_type_on_field)"},
+      {"(change_player_type 1 5)", "(ok change_player_type 1 5)"},
+      {"(change_player_type 1 goalie)", "(error goalie_already_exists)"}};
+  for (const auto& [cmd, reply] : recorded) {
+    std::vector<std::string> got;
+    for (const auto& t : texts(say(st, 5, cmd, ServerPort::OnlineCoach)))
+      if (!starts(t, "(change_player_type ")) got.push_back(t);  // the broadcast of a change
+    EXPECT_EQ(got, std::vector<std::string>{reply}) << cmd;
+  }
+}
+
+}  // namespace
+}  // namespace gliders::server
+
+namespace gliders::server {
+namespace {
+
+// Recorded from the real rcssserver 19.0.0: a right player (B 1, A 1 connected first, default
+// options) faces +x before the kick-off, like the left team: its first see shows the right
+// flags. The spec (§0, "initial body direction is π") says otherwise; the recording wins.
+TEST(RightTeam, FacesPlusXBeforeTheKickOffAsRecorded) {
+  Stadium st(quiet());
+  connect(st, 1, "(init A (version 19))");
+  connect(st, 2, "(init B (version 19))");
+  std::string see;
+  for (int t = 0; t < 300 && see.empty(); ++t) {
+    st.tick();
+    if (st.thinking()) st.end_think();
+    for (const auto& d : to(st.take_outgoing(), 2))
+      if (starts(d.text, "(see ")) see = d.text;
+  }
+  // Objects between flag_chg_far_length and flag_chg_too_far_length carry the change values
+  // by a random draw: compared without them.
+  const auto without_changes = [](const std::string& text) {
+    std::string out;
+    std::size_t i = 0;
+    while (i < text.size()) {
+      const std::size_t name_end = text.find(") ", i);
+      if (name_end == std::string::npos) {
+        out += text.substr(i);
+        break;
+      }
+      const std::size_t close = text.find(')', name_end + 1);
+      out += text.substr(i, name_end + 1 - i);
+      std::string nums = text.substr(name_end + 1, close - name_end - 1);  // " d dir [dchg dirchg]"
+      int fields = 0;
+      std::size_t cut = nums.size();
+      for (std::size_t k = 0; k < nums.size(); ++k)
+        if (nums[k] == ' ' && ++fields == 3) cut = k;
+      out += nums.substr(0, cut) + ")";
+      i = close + 1;
+    }
+    return out;
+  };
+  const std::string recorded =
+      "(see 0 ((f r t) 49.4 3) ((f r b) 86.5 55) ((f g r b) 66 42) ((g r) 61.6 37) ((f g r t) 58 31) ((f p r c) 49.4 48) ((f p r t) 37 27) ((f t r 10) 7.3 -16 0 0) ((f t r 20) 17.1 -7 0 0) ((f t r 30) 27.1 -4) ((f t r 40) 37 -3) ((f t r 50) 47 -2) ((f b r 50) 89.1 58) ((f r 0) 66 34) ((f r t 10) 60.9 26) ((f r t 20) 56.8 17) ((f r t 30) 55.1 7) ((f r b 10) 72.2 41) ((f r b 20) 79 46) ((f r b 30) 86.5 51))";
+  EXPECT_EQ(without_changes(see), without_changes(recorded)) << see;
 }
 
 }  // namespace

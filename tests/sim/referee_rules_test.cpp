@@ -730,6 +730,9 @@ TEST(RefereeFoul, VictimThatDidNotDashOrFacesAwayIsNoFoul) {
   }
 }
 
+// Recorded on the real server (tests/data/own-team-conformance, cycle 126): a tackle in the
+// receive phase after the victim's dash, before his next command, is charged. rcssserver's
+// dashed() is dash_cycles >= 0, and the step after a dash leaves it at 0.
 TEST(RefereeFoul, FoulInOwnPenaltyAreaGivesIndirectFreeKick) {
   World w = make_world();
   for (auto& t : w.types) t.foul_detect_probability = 1.0;
