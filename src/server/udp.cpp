@@ -106,9 +106,13 @@ struct UdpServer::Impl {
   }
 
   void flush() {
+    // WebSocket messages of this flush: one hand-over, and a run of the same text (the show
+    // the Stadium renders once for every JSON monitor) becomes one shared buffer.
+    std::vector<WsGateway::Broadcast> to_ws;
     for (Datagram& d : st->take_outgoing()) {
       if (ws && ws->owns(d.to)) {
-        ws->send(d.to, std::move(d.text));
+        if (!to_ws.empty() && to_ws.back().text == d.text) to_ws.back().to.push_back(d.to);
+        else to_ws.push_back({{d.to}, std::move(d.text)});
         continue;
       }
       auto a = addr.find(d.to);
@@ -138,6 +142,7 @@ struct UdpServer::Impl {
       asio::error_code ec;
       s->send_to(asio::buffer(d.text), a->second, 0, ec);
     }
+    if (!to_ws.empty()) ws->send(std::move(to_ws));
     // Reply sockets of clients that are gone.
     for (auto it = own.begin(); it != own.end();) {
       if (!st->has_client(it->first)) it = own.erase(it);

@@ -46,6 +46,8 @@ std::vector<std::string> split_origins(const std::string& list) {
 
 namespace {
 bool is_show(const std::string& t) { return t.starts_with("{\"show\"") || t.starts_with("(show "); }
+// A queued message: one buffer shared by every connection it goes to.
+using Shared = std::shared_ptr<const std::string>;
 }  // namespace
 
 struct Session;
@@ -61,8 +63,15 @@ struct WsGateway::Impl {
   std::vector<WsEvent> events;
   int wake = -1;
   std::atomic<std::uint64_t> sent{0}, dropped{0};
+  // Batched connections with messages waiting; one timer writes them all (I/O thread only).
+  std::vector<std::weak_ptr<Session>> batch_waiting;
+  net::steady_timer batch_timer{io};
+  bool batch_armed = false;
 
   Impl(WsGatewayOptions o, Endpoint first) : opt(std::move(o)), next_id(first) {}
+
+  void batch_later(const std::shared_ptr<Session>& s);
+  void batch_flush();
 
   void push(WsEvent e) {
     {
@@ -83,9 +92,12 @@ struct Session : std::enable_shared_from_this<Session> {
   beast::flat_buffer buf;
   http::request<http::string_body> req;
   http::response<http::string_body> refusal;
-  std::deque<std::string> queue;
+  std::deque<Shared> queue;
   std::size_t queued = 0;
   bool writing = false;
+  bool batched = false;         // asked for kBatchSubprotocol
+  bool batch_waiting = false;   // in Impl::batch_waiting
+  std::string batch;            // the message being written (batched connections)
   bool open = false;
   bool closed = false;
 
@@ -129,6 +141,15 @@ struct Session : std::enable_shared_from_this<Session> {
       });
       return;
     }
+    // Our player asks for the batched framing; anything else gets the plain protocol.
+    const auto offered = req.find(http::field::sec_websocket_protocol);
+    if (offered != req.end()) {
+      for (const std::string& p : split_origins(std::string(offered->value())))
+        if (p == kBatchSubprotocol) batched = true;
+    }
+    if (batched)
+      ws.set_option(websocket::stream_base::decorator(
+          [](websocket::response_type& res) { res.set(http::field::sec_websocket_protocol, kBatchSubprotocol); }));
     ws.async_accept(req, [self = shared_from_this()](beast::error_code ec) {
       if (ec) return;
       self->on_open();
@@ -158,22 +179,48 @@ struct Session : std::enable_shared_from_this<Session> {
     });
   }
 
-  void enqueue(std::string text) {
+  void enqueue(const Shared& text) {
     if (closed) return;
-    if (queued + text.size() > g.opt.close_above) return close();
-    if (is_show(text) && queued > g.opt.drop_shows_above) {
+    if (queued + text->size() > g.opt.close_above) return close();
+    if (is_show(*text) && queued > g.opt.drop_shows_above) {
       g.dropped.fetch_add(1, std::memory_order_relaxed);
       return;
     }
-    queued += text.size();
-    queue.push_back(std::move(text));
-    if (!writing) do_write();
+    queued += text->size();
+    queue.push_back(text);
+    if (batched) {
+      if (!writing && !batch_waiting) g.batch_later(shared_from_this());
+    } else if (!writing) {
+      do_write();
+    }
+  }
+
+  /// Batched connections: everything queued as one message, the parts joined by '\n'.
+  void write_batch() {
+    batch_waiting = false;
+    if (closed || writing || queue.empty()) return;
+    writing = true;
+    batch.clear();
+    const std::size_t parts = queue.size();
+    for (const Shared& m : queue) {
+      if (!batch.empty()) batch.push_back('\n');
+      batch += *m;
+    }
+    queue.clear();
+    const std::size_t bytes = queued;
+    ws.async_write(net::buffer(batch), [self = shared_from_this(), parts, bytes](beast::error_code ec, std::size_t) {
+      self->queued -= std::min(bytes, self->queued);
+      self->writing = false;
+      if (ec) return self->close();
+      self->g.sent.fetch_add(parts, std::memory_order_relaxed);
+      if (!self->queue.empty() && !self->batch_waiting) self->g.batch_later(self);
+    });
   }
 
   void do_write() {
     writing = true;
-    ws.async_write(net::buffer(queue.front()), [self = shared_from_this()](beast::error_code ec, std::size_t) {
-      self->queued -= self->queue.front().size();
+    ws.async_write(net::buffer(*queue.front()), [self = shared_from_this()](beast::error_code ec, std::size_t) {
+      self->queued -= self->queue.front()->size();
       self->queue.pop_front();
       if (ec) return self->close();
       self->g.sent.fetch_add(1, std::memory_order_relaxed);
@@ -193,6 +240,23 @@ struct Session : std::enable_shared_from_this<Session> {
     }
   }
 };
+
+void WsGateway::Impl::batch_later(const std::shared_ptr<Session>& s) {
+  s->batch_waiting = true;
+  batch_waiting.push_back(s);
+  if (batch_armed) return;
+  batch_armed = true;
+  batch_timer.expires_after(std::chrono::milliseconds(std::max(1, opt.batch_interval_ms)));
+  batch_timer.async_wait([this](beast::error_code ec) {
+    batch_armed = false;
+    if (!ec) batch_flush();
+  });
+}
+
+void WsGateway::Impl::batch_flush() {
+  for (const auto& w : std::exchange(batch_waiting, {}))
+    if (auto s = w.lock()) s->write_batch();
+}
 
 void WsGateway::Impl::do_accept() {
   acceptor.async_accept([this](beast::error_code ec, tcp::socket socket) {
@@ -214,6 +278,7 @@ WsGateway::~WsGateway() {
     net::post(I.io, [&I] {
       beast::error_code ignored;
       I.acceptor.close(ignored);
+      I.batch_timer.cancel();
       for (auto& [id, s] : std::map<Endpoint, std::shared_ptr<Session>>(I.sessions)) s->close();
       I.io.stop();
     });
@@ -249,16 +314,42 @@ std::vector<WsEvent> WsGateway::take_events() {
   return std::exchange(impl_->events, {});
 }
 
+namespace {
+void stamp(std::string& text) {
+  if (!text.starts_with("{\"show\":") || !text.ends_with("}}")) return;
+  const auto now = std::chrono::system_clock::now().time_since_epoch();
+  const double ms = static_cast<double>(std::chrono::duration_cast<std::chrono::microseconds>(now).count()) / 1000.0;
+  text.insert(text.size() - 2, ",\"sent_at\":" + std::to_string(ms));
+}
+}  // namespace
+
 void WsGateway::send(Endpoint ep, std::string text) {
+  std::vector<Broadcast> one;
+  one.push_back({{ep}, std::move(text)});
+  send(std::move(one));
+}
+
+void WsGateway::send(std::vector<Broadcast> batch) {
   Impl& I = *impl_;
-  if (I.opt.stamp_shows && text.starts_with("{\"show\":") && text.ends_with("}}")) {
-    const auto now = std::chrono::system_clock::now().time_since_epoch();
-    const double ms = static_cast<double>(std::chrono::duration_cast<std::chrono::microseconds>(now).count()) / 1000.0;
-    text.insert(text.size() - 2, ",\"sent_at\":" + std::to_string(ms));
+  if (batch.empty()) return;
+  // The simulation thread only moves buffers and posts once per flush: the per-connection
+  // work (queues, frames, socket writes) is the I/O thread's.
+  struct Item {
+    std::vector<Endpoint> to;
+    Shared text;
+  };
+  std::vector<Item> items;
+  items.reserve(batch.size());
+  for (Broadcast& b : batch) {
+    if (I.opt.stamp_shows) stamp(b.text);
+    items.push_back({std::move(b.to), std::make_shared<const std::string>(std::move(b.text))});
   }
-  net::post(I.io, [&I, ep, t = std::move(text)]() mutable {
-    const auto it = I.sessions.find(ep);
-    if (it != I.sessions.end()) it->second->enqueue(std::move(t));
+  net::post(I.io, [&I, items = std::move(items)] {
+    for (const Item& item : items)
+      for (const Endpoint ep : item.to) {
+        const auto it = I.sessions.find(ep);
+        if (it != I.sessions.end()) it->second->enqueue(item.text);
+      }
   });
 }
 

@@ -5,6 +5,13 @@
 // its own I/O thread; the UDP runner's loop takes the messages as events and hands its output
 // over without ever waiting: a browser that reads too slowly gets its show frames dropped,
 // and is closed when even its other messages pile up.
+//
+// Our own player may ask for the subprotocol "gliders.batch.v1" (Sec-WebSocket-Protocol): it
+// then gets every message queued within batch_interval_ms as one WebSocket text message, the
+// monitor messages joined by '\n' (JSON has no raw newline). A synch-mode match makes 100-200
+// shows a second; sending each to each browser is one TCP send per browser and show, most of
+// the gateway's cost (docs/benchmarks.md), while a page draws at most 60 frames a second.
+// Monitors without the subprotocol (rcssmonitor-web) get one message per datagram, at once.
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -26,7 +33,12 @@ struct WsGatewayOptions {
   /// Benchmarks: each JSON show gets "sent_at" (Unix time in ms, when it was handed over), so a
   /// browser can measure show-to-screen latency (bench/live_bench.mjs).
   bool stamp_shows = false;
+  /// "gliders.batch.v1" connections: one write per connection at most this often.
+  int batch_interval_ms = 20;
 };
+
+/// The subprotocol of batched connections (see above).
+inline constexpr const char* kBatchSubprotocol = "gliders.batch.v1";
 
 struct WsEvent {
   enum class Kind : std::uint8_t { Opened, Text, Closed };
@@ -56,6 +68,14 @@ class WsGateway {
   bool owns(Endpoint ep) const { return ep >= first_id_; }
   /// Queues a message; never blocks.
   void send(Endpoint ep, std::string text);
+  /// One message for several connections (a show for every JSON monitor): stored once and
+  /// shared by their queues.
+  struct Broadcast {
+    std::vector<Endpoint> to;
+    std::string text;
+  };
+  /// Queues a whole flush's messages in one hand-over to the I/O thread; never blocks.
+  void send(std::vector<Broadcast> batch);
   WsStats stats() const;
 
   struct Impl;

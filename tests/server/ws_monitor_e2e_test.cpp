@@ -64,17 +64,21 @@ struct RunningServer {
 struct WsClient {
   net::io_context io;
   websocket::stream<tcp::socket> ws{io};
+  std::string protocol;  ///< Sec-WebSocket-Protocol of the server's answer
   beast::error_code connect(int port, const std::string& path, const std::string& origin = "",
-                            std::optional<int> receive_buffer = std::nullopt) {
+                            std::optional<int> receive_buffer = std::nullopt, const std::string& subprotocol = "") {
     beast::error_code ec;
     ws.next_layer().open(tcp::v4(), ec);
     if (receive_buffer) ws.next_layer().set_option(net::socket_base::receive_buffer_size(*receive_buffer), ec);
     ws.next_layer().connect(tcp::endpoint(net::ip::make_address("127.0.0.1"), static_cast<unsigned short>(port)), ec);
     if (ec) return ec;
-    if (!origin.empty())
-      ws.set_option(websocket::stream_base::decorator(
-          [origin](websocket::request_type& req) { req.set(beast::http::field::origin, origin); }));
-    ws.handshake(std::string("127.0.0.1:").append(std::to_string(port)), path, ec);
+    ws.set_option(websocket::stream_base::decorator([origin, subprotocol](websocket::request_type& req) {
+      if (!origin.empty()) req.set(beast::http::field::origin, origin);
+      if (!subprotocol.empty()) req.set(beast::http::field::sec_websocket_protocol, subprotocol);
+    }));
+    websocket::response_type res;
+    ws.handshake(res, std::string("127.0.0.1:").append(std::to_string(port)), path, ec);
+    protocol = std::string(res[beast::http::field::sec_websocket_protocol]);
     return ec;
   }
   std::string read() {
@@ -85,6 +89,27 @@ struct WsClient {
     return beast::buffers_to_string(b.data());
   }
   void write(const std::string& text) { ws.write(net::buffer(text)); }
+  /// The next message, or nothing within `wait` (the stream is unusable after that).
+  std::optional<std::string> read_for(std::chrono::milliseconds wait) {
+    beast::flat_buffer b;
+    bool done = false;
+    beast::error_code ec;
+    ws.async_read(b, [&](beast::error_code e, std::size_t) {
+      ec = e;
+      done = true;
+    });
+    io.restart();
+    io.run_for(wait);
+    if (!done) {
+      beast::error_code ignored;
+      ws.next_layer().close(ignored);
+      io.restart();
+      io.run();
+      return std::nullopt;
+    }
+    if (ec) return std::nullopt;
+    return beast::buffers_to_string(b.data());
+  }
 };
 
 TEST(WsMonitorE2E, JsonProtocolAndADropBall) {
@@ -168,6 +193,84 @@ TEST(WsMonitorE2E, ASlowBrowserLosesFramesNotTheServer) {
   ASSERT_FALSE(slow.connect(port, "/monitor", "", 4096));
   slow.write("(dispinit version -1)");
   // It never reads again; the game must still reach its end.
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+  while (!s.srv.stadium().finished() && std::chrono::steady_clock::now() < deadline)
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_TRUE(s.srv.stadium().finished()) << "the server was held up by a monitor that does not read";
+  EXPECT_GT(s.srv.ws_dropped_shows(), 0u);
+}
+
+// Our player's framing: the messages of the plain protocol, in order, several to a WebSocket
+// message when the game runs fast; a plain monitor on the same server gets them one by one.
+TEST(WsMonitorE2E, BatchedConnectionGetsTheMessagesJoined) {
+  RunningServer s(ws_config(5, true));  // 100 cycles, as fast as it goes
+  ASSERT_TRUE(s.start());
+  const int port = s.srv.ports().ws;
+  WsClient batched, plain;
+  ASSERT_FALSE(batched.connect(port, "/monitor", "", std::nullopt, "other, gliders.batch.v1"));
+  EXPECT_EQ(batched.protocol, "gliders.batch.v1");
+  ASSERT_FALSE(plain.connect(port, "/monitor"));
+  EXPECT_EQ(plain.protocol, "");
+  batched.write("(dispinit version -1)");
+  plain.write("(dispinit version -1)");
+  // Reads until the game is over and nothing more comes, splitting batched messages. The game
+  // runs much faster than a client reads, so both lose shows (not the same ones).
+  struct Got {
+    std::vector<std::string> parts, not_shows;
+    std::size_t joined = 0;  ///< WebSocket messages that held more than one part
+    int last_time = -1;
+    std::string error;
+  };
+  const auto collect = [&s](WsClient& c) {
+    Got g;
+    int& last_time = g.last_time;
+    for (;;) {
+      const auto got = c.read_for(std::chrono::milliseconds(s.srv.stadium().finished() ? 1000 : 10000));
+      if (!got) break;
+      const std::string& text = *got;
+      std::size_t from = 0, in_this = 0;
+      for (;;) {
+        const std::size_t nl = text.find('\n', from);
+        g.parts.push_back(text.substr(from, nl == std::string::npos ? std::string::npos : nl - from));
+        ++in_this;
+        const json m = json::parse(g.parts.back(), nullptr, false);  // each part one whole message
+        if (m.is_discarded()) g.error = "not JSON: " + g.parts.back().substr(0, 80);
+        if (m.contains("show")) {
+          const int time = m["show"]["time"];
+          if (time < last_time) g.error = "show times went back";
+          last_time = time;
+        } else {
+          g.not_shows.push_back(g.parts.back());
+        }
+        if (nl == std::string::npos) break;
+        from = nl + 1;
+      }
+      if (in_this > 1) ++g.joined;
+    }
+    return g;
+  };
+  Got from_plain;
+  std::thread plain_reader([&] { from_plain = collect(plain); });
+  const Got from_batched = collect(batched);
+  plain_reader.join();
+  ASSERT_EQ(from_batched.error, "");
+  ASSERT_EQ(from_plain.error, "");
+  EXPECT_TRUE(json::parse(from_batched.parts[0]).contains("server_param"));
+  EXPECT_TRUE(json::parse(from_batched.parts[1]).contains("player_param"));
+  EXPECT_GT(from_batched.joined, 0u) << "a fast game should put several shows into one message";
+  EXPECT_EQ(from_plain.joined, 0u);
+  EXPECT_GT(from_batched.parts.size(), 40u);
+  EXPECT_EQ(from_batched.not_shows, from_plain.not_shows) << "both framings carry the same messages but shows";
+  EXPECT_GT(from_batched.last_time, 0);
+}
+
+TEST(WsMonitorE2E, ASlowBatchedBrowserLosesFramesNotTheServer) {
+  RunningServer s(ws_config(15, true));
+  ASSERT_TRUE(s.start());
+  const int port = s.srv.ports().ws;
+  WsClient slow;
+  ASSERT_FALSE(slow.connect(port, "/monitor", "", 4096, "gliders.batch.v1"));
+  slow.write("(dispinit version -1)");
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (!s.srv.stadium().finished() && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

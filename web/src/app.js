@@ -308,6 +308,8 @@ export class App {
     c.dataset.decisions = String(items.filter((it) => it.type === 'arrow').length);
     const firstText = items.find((it) => it.type === 'text');
     c.dataset.decisionText = firstText ? firstText.text : '';
+    // Team graphics (team_graphic.js): tiles drawn per side.
+    c.dataset.teamGraphics = `${this.renderer.drawnTeamGraphics.l},${this.renderer.drawnTeamGraphics.r}`;
     if (c.dataset.ready !== '1') {
       c.dataset.ready = '1';
       if (this.firstFrameMs === null) this.firstFrameMs = this.env.now();

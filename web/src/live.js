@@ -6,9 +6,38 @@
 // Messages (one JSON object each, its key naming the kind): server_param, player_param,
 // player_type, show, msg, team_graphic. Errors are S-expressions: "(error no_more_monitor)".
 import { ReplayModel, buildJumpIndex } from './model.js';
+import { TeamGraphics } from './team_graphic.js';
 
 /// The monitor's first message: the JSON protocol.
 export const DISPINIT = '(dispinit version -1)';
+
+/// Our own framing of `gliders server` (ws_gateway.h): the monitor messages of ~20 ms in one
+/// WebSocket message, joined by '\n'. A server that does not know it (rcssserver 20) fails the
+/// handshake; the connection then retries without it.
+export const BATCH_SUBPROTOCOL = 'gliders.batch.v1';
+
+/// A line of a player's decision stream (docs/debug-format.md, relayed by `gliders view
+/// --live-debug DIR`) → a record as decoder.js's readDecisions makes them (plus `t`), or null.
+export function decisionFromLine(text) {
+  let j;
+  try { j = JSON.parse(text); } catch { return null; }
+  if (!j || typeof j !== 'object' || !Number.isInteger(j.t) || (j.side !== 'l' && j.side !== 'r')) return null;
+  if (!Number.isInteger(j.unum) || j.unum < 1 || j.unum > 11 || typeof j.role !== 'string') return null;
+  const num = (v, d = 0) => (v === null ? NaN : typeof v === 'number' ? v : d);
+  const state = (s) => ({ tactic: String((s && s.tactic) || ''), x: num(s && s.x), y: num(s && s.y), value: num(s && s.value) });
+  const candidate = (c) => ({
+    kind: String(c.kind || ''), x: num(c.x), y: num(c.y), rating: num(c.rating),
+    receiver: c.receiver | 0, depth: c.depth === undefined ? 1 : c.depth | 0, state: state(c.state),
+  });
+  const c = j.chosen;
+  if (!c || typeof c !== 'object' || typeof c.x !== 'number' || typeof c.y !== 'number') return null;
+  return {
+    t: j.t, object: j.side === 'l' ? j.unum : 11 + j.unum, side: j.side, unum: j.unum, role: j.role, nodes: j.nodes | 0,
+    chosen: candidate(c),
+    top: Array.isArray(j.top) ? j.top.filter((x) => x && typeof x === 'object').map(candidate) : [],
+    states: Array.isArray(j.states) ? j.states.filter((x) => x && typeof x === 'object').map(state) : [],
+  };
+}
 
 /// One message of the monitor protocol → { kind, body } (kind 'error' for S-expression text,
 /// 'bad' for what does not parse).
@@ -49,8 +78,11 @@ export function showToFrame(show) {
 /// is kept while the page is open) and the board messages.
 export class LiveGame {
   constructor() {
-    this.replay = { teams: { l: '', r: '' }, params: {}, playerTypes: [], frames: [], messages: [], live: true };
+    this.replay = { teams: { l: '', r: '' }, params: {}, playerTypes: [], frames: [], messages: [], live: true,
+      teamGraphics: new TeamGraphics() };
     this.errors = [];
+    this.pendingDecisions = []; // decisions whose show has not come yet
+    this.decisionCounts = { attached: 0, dropped: 0, bad: 0 };
   }
 
   get frames() { return this.replay.frames; }
@@ -70,17 +102,69 @@ export class LiveGame {
         if (t.r && t.r.name) r.teams.r = t.r.name;
         const last = r.frames[r.frames.length - 1];
         // The server sends a show again when (time, stime) did not change: keep one.
-        if (last && last.cycle === f.cycle && last.stoppage === f.stoppage) r.frames[r.frames.length - 1] = f;
-        else r.frames.push(f);
+        if (last && last.cycle === f.cycle && last.stoppage === f.stoppage) {
+          if (last.decisions) f.decisions = last.decisions;
+          r.frames[r.frames.length - 1] = f;
+        } else {
+          r.frames.push(f);
+        }
+        if (this.pendingDecisions.length) this.attachPending();
         break;
       }
-      case 'msg': r.messages.push({ cycle: m.body.time | 0, board: m.body.board | 0, text: String(m.body.message ?? '') }); break;
+      case 'msg': {
+        const text = String(m.body.message ?? '');
+        if (text.startsWith('(team_graphic_')) r.teamGraphics.addText(text); // rcssserver relays tiles as board messages
+        r.messages.push({ cycle: m.body.time | 0, board: m.body.board | 0, text });
+        break;
+      }
+      case 'team_graphic': r.teamGraphics.add(m.body); break; // gliders view --live's form
       case 'error': this.errors.push(m.body); break;
       default: break;
     }
     return m.kind;
   }
+
+  /// One line of a player's decision stream; it goes to its show (docs/debug-format.md: the
+  /// k-th record of a player and cycle to the k-th show of that cycle), or waits for it.
+  ingestDecision(text) {
+    const d = decisionFromLine(text);
+    if (!d) { this.decisionCounts.bad += 1; return false; }
+    if (!this.attach(d)) {
+      this.pendingDecisions.push(d);
+      if (this.pendingDecisions.length > 2000) { this.pendingDecisions.shift(); this.decisionCounts.dropped += 1; }
+    }
+    return true;
+  }
+
+  /// true when placed (or dropped as too old), false when its show may still come.
+  attach(d) {
+    const frames = this.replay.frames;
+    let i = frames.length - 1;
+    while (i >= 0 && frames[i].cycle > d.t) --i;
+    const same = [];
+    for (; i >= 0 && frames[i].cycle === d.t; --i) same.unshift(frames[i]);
+    const k = same.filter((f) => f.decisions && f.decisions.some((x) => x.object === d.object)).length;
+    if (k < same.length) {
+      const f = same[k];
+      d.frame = frames.indexOf(f);
+      (f.decisions || (f.decisions = [])).push(d);
+      this.decisionCounts.attached += 1;
+      return true;
+    }
+    const newest = frames.length ? frames[frames.length - 1].cycle : -1;
+    if ((same.length && newest > d.t) || newest > d.t + 50 || (frames.length && d.t < frames[0].cycle)) {
+      this.decisionCounts.dropped += 1; // its show is past (or before this page joined)
+      return true;
+    }
+    return false;
+  }
+
+  attachPending() {
+    this.pendingDecisions = this.pendingDecisions.filter((d) => !this.attach(d));
+  }
 }
+
+export const LIVE_DECISION_LAG = 20;
 
 /// The model of a live game: a ReplayModel over the growing frame list that follows the newest
 /// frame until the user steps back, and returns to it with goLive() (or by playing up to it).
@@ -103,6 +187,24 @@ export class LiveModel extends ReplayModel {
       this.t = this.last;
       this.emit('tick');
     }
+  }
+
+  /// While following, a player's newest decision may not have come yet (players write their
+  /// streams through a file buffer): the state then carries each player's latest decision of
+  /// the last LIVE_DECISION_LAG frames.
+  current() {
+    const s = super.current();
+    if (!this.following || s.decisions) return s;
+    const seen = new Set();
+    const decisions = [];
+    for (let i = this.last; i >= 0 && i > this.last - LIVE_DECISION_LAG; --i) {
+      for (const d of this.frames[i].decisions || []) {
+        if (seen.has(d.object)) continue;
+        seen.add(d.object);
+        decisions.push(d);
+      }
+    }
+    return decisions.length ? { ...s, decisions } : s;
   }
 
   goLive() {
@@ -210,6 +312,12 @@ export function playerTypeRows(frame, playerTypes = []) {
 
 // ------------------------------------------------------------------------- connection
 
+/// The view server's tail of our players' decision streams (gliders view --live-debug DIR).
+export function decisionEndpoint(location) {
+  const base = location ? `${location.protocol}//${location.host}/` : '/';
+  return { kind: 'sse', url: `${base}api/live/decisions` };
+}
+
 /// ws://host:port/monitor (a server's ws_port) or the view server's relay (/api/live).
 export function liveEndpoint(spec, location) {
   const s = String(spec || '').trim();
@@ -232,6 +340,8 @@ export class LiveConnection {
     this.socket = null;
     this.timer = null;
     this.connects = 0;
+    // Ask for our framing until a handshake with it fails (a server without it).
+    this.batch = endpoint.kind === 'ws' && endpoint.batch !== false;
   }
 
   open() {
@@ -239,11 +349,20 @@ export class LiveConnection {
     this.connects += 1;
     this.on.status('connecting', this.endpoint.url);
     if (this.endpoint.kind === 'ws') {
-      const ws = new this.env.WebSocket(this.endpoint.url);
+      const asked = this.batch;
+      const ws = asked ? new this.env.WebSocket(this.endpoint.url, [BATCH_SUBPROTOCOL]) : new this.env.WebSocket(this.endpoint.url);
       this.socket = ws;
-      ws.onopen = () => { this.delay = 500; ws.send(DISPINIT); this.on.status('open', this.endpoint.url); };
-      ws.onmessage = (ev) => this.on.message(typeof ev.data === 'string' ? ev.data : '');
-      ws.onclose = () => this.lost();
+      let opened = false;
+      ws.onopen = () => { opened = true; this.delay = 500; ws.send(DISPINIT); this.on.status('open', this.endpoint.url); };
+      ws.onmessage = (ev) => {
+        const text = typeof ev.data === 'string' ? ev.data : '';
+        if (ws.protocol === BATCH_SUBPROTOCOL) for (const part of text.split('\n')) this.on.message(part);
+        else this.on.message(text);
+      };
+      ws.onclose = () => {
+        if (asked && !opened) { this.batch = false; this.retryNow = true; } // retry at once, plainly
+        this.lost();
+      };
       ws.onerror = () => {};
     } else {
       const es = new this.env.EventSource(this.endpoint.url);
@@ -257,9 +376,11 @@ export class LiveConnection {
   lost() {
     if (this.closed || !this.socket) return;
     this.socket = null;
-    this.on.status('lost', `reconnecting in ${this.delay} ms`);
-    this.timer = this.env.setTimeout(() => { this.timer = null; this.open(); }, this.delay);
-    this.delay = Math.min(5000, this.delay * 2);
+    this.on.status('lost', `reconnecting in ${this.retryNow ? 0 : this.delay} ms`);
+    const wait = this.retryNow ? 0 : this.delay;
+    if (!this.retryNow) this.delay = Math.min(5000, this.delay * 2);
+    this.retryNow = false;
+    this.timer = this.env.setTimeout(() => { this.timer = null; this.open(); }, wait);
   }
 
   /// Sends a monitor command; false when not connected.

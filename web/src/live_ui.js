@@ -1,7 +1,9 @@
 // The live mode's controls on the page: connect (or ?live=…), the live / step-back state, the
 // referee panel and the player-type list (replays too). The state is in live.js; this file
 // only wires it to the DOM and to the App (app.js) through app.show() and its showListeners.
-import { LiveConnection, LiveGame, LiveModel, TYPE_COLUMNS, liveEndpoint, playerTypeRows, referee, refereePermissions } from './live.js';
+import {
+  LiveConnection, LiveGame, LiveModel, TYPE_COLUMNS, decisionEndpoint, liveEndpoint, playerTypeRows, referee, refereePermissions,
+} from './live.js';
 
 const MODES = ['play_on', 'kick_off_l', 'kick_off_r', 'free_kick_l', 'free_kick_r', 'corner_kick_l', 'corner_kick_r',
   'goal_kick_l', 'goal_kick_r', 'drop_ball', 'before_kick_off', 'time_over'];
@@ -103,6 +105,7 @@ export class LiveUi {
   /// Connects to `spec` (host:port, ws://…, or '' / 'relay' for the view server's relay).
   connect(spec) {
     if (this.conn) this.conn.close();
+    if (this.decisionConn) this.decisionConn.close();
     this.game = new LiveGame();
     this.model = null;
     const endpoint = liveEndpoint(spec, this.env.location);
@@ -113,7 +116,24 @@ export class LiveUi {
       status: (state, detail) => this.setStatus(state, detail),
     });
     this.conn.open();
+    // Our players' decision streams, when the view server tails them (--live-debug DIR); a
+    // view without them answers 404 and the connection retries now and then.
+    this.decisionConn = null;
+    if (this.env.EventSource) {
+      this.decisionConn = new LiveConnection(decisionEndpoint(this.env.location), this.env, {
+        message: (text) => this.onDecision(text),
+        status: () => {},
+      });
+      this.decisionConn.open();
+    }
     return this.conn;
+  }
+
+  onDecision(text) {
+    if (!this.game) return false;
+    const ok = this.game.ingestDecision(text);
+    if (ok) this.app.dirty = true;
+    return ok;
   }
 
   setStatus(state, detail) {
@@ -135,6 +155,7 @@ export class LiveUi {
         const fresh = new LiveGame();
         fresh.replay.params = g.replay.params;
         fresh.replay.playerTypes = g.replay.playerTypes;
+        fresh.replay.teamGraphics = g.replay.teamGraphics; // sent before the kick-off only
         fresh.ingest(text);
         this.game = fresh;
         this.model = null;

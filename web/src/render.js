@@ -3,6 +3,7 @@
 import { FIELD, HALF_LENGTH, HALF_WIDTH, rad } from './field.js';
 import { STATE, offsideLines } from './model.js';
 import { decisionOverlay } from './overlay.js';
+import { colorRuns, teamGraphicsFromMessages } from './team_graphic.js';
 
 export const COLORS = Object.freeze({
   outer: '#2f7a2f',
@@ -57,6 +58,8 @@ export class Renderer {
     this.options = { ...DEFAULT_OPTIONS };
     this.selected = null; // {side, unum}
     this.lastBallScreen = null;
+    this.teamGraphicCache = new WeakMap(); // replay → { graphics, l: {version, canvas}, r: ... }
+    this.drawnTeamGraphics = { l: 0, r: 0 }; // tiles drawn last time (tests, e2e)
   }
 
   /// Matches the canvas backing store to its CSS size × devicePixelRatio.
@@ -79,6 +82,7 @@ export class Renderer {
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     cam.update(state.ball);
     this.drawField(ctx, cam);
+    this.drawTeamGraphics(ctx, cam, model.replay);
     if (this.options.offside) this.drawOffside(ctx, cam, state);
     if (this.options.cones) for (const p of state.players) if (p.state) this.drawCone(ctx, cam, p, model);
     if (this.options.trail) this.drawTrail(ctx, cam, model.trail(this.options.trailLength), state.ball);
@@ -88,6 +92,48 @@ export class Renderer {
     this.overlayItems = this.options.decision && state.decisions ? decisionOverlay(state, { selected: this.selected }) : [];
     if (this.overlayItems.length) this.drawOverlayItems(ctx, cam, this.overlayItems, state);
     this.drawBall(ctx, cam, state.ball, model.params);
+  }
+
+  /// The teams' graphics (team_graphic.js) in the top corners: left team left, right team right,
+  /// one CSS pixel per picture pixel, at most a quarter of the width.
+  drawTeamGraphics(ctx, cam, replay) {
+    this.drawnTeamGraphics = { l: 0, r: 0 };
+    if (!replay) return;
+    let entry = this.teamGraphicCache.get(replay);
+    if (!entry) {
+      entry = { graphics: replay.teamGraphics || teamGraphicsFromMessages(replay.messages) };
+      this.teamGraphicCache.set(replay, entry);
+    }
+    const g = entry.graphics;
+    for (const side of ['l', 'r']) {
+      if (!g.count(side)) continue;
+      let pic = entry[side];
+      if (!pic || pic.version !== g.version) {
+        const image = g.image(side);
+        pic = { version: g.version, width: image.width, height: image.height, runs: colorRuns(image), canvas: null };
+        const doc = this.canvas.ownerDocument;
+        const off = doc && doc.createElement ? doc.createElement('canvas') : null;
+        const octx = off && off.getContext ? off.getContext('2d') : null;
+        if (octx) {
+          off.width = image.width;
+          off.height = image.height;
+          for (const r of pic.runs) { octx.fillStyle = r.color; octx.fillRect(r.x, r.y, r.w, 1); }
+          pic.canvas = off;
+        }
+        entry[side] = pic;
+      }
+      const k = Math.min(1, (0.25 * cam.width) / pic.width);
+      const w = pic.width * k;
+      const h = pic.height * k;
+      const x = side === 'l' ? 4 : cam.width - 4 - w;
+      if (pic.canvas) {
+        ctx.imageSmoothingEnabled = false;
+        ctx.drawImage(pic.canvas, x, 4, w, h);
+      } else {
+        for (const r of pic.runs) { ctx.fillStyle = r.color; ctx.fillRect(x + r.x * k, 4 + r.y * k, r.w * k, k); }
+      }
+      this.drawnTeamGraphics[side] = g.count(side);
+    }
   }
 
   /// Just the pitch: the page before (or without) a log.

@@ -7,8 +7,8 @@ import { dirname, join } from 'node:path';
 import { fileURLToPath } from 'node:url';
 import { App } from '../src/app.js';
 import {
-  DISPINIT, LiveConnection, LiveGame, LiveModel, liveEndpoint, parseMonitorMessage, playerTypeRows, referee,
-  refereePermissions, showToFrame,
+  BATCH_SUBPROTOCOL, DISPINIT, LIVE_DECISION_LAG, LiveConnection, LiveGame, LiveModel, liveEndpoint, parseMonitorMessage, playerTypeRows, referee,
+  decisionFromLine, refereePermissions, showToFrame,
 } from '../src/live.js';
 import { LiveUi, mountLive } from '../src/live_ui.js';
 
@@ -138,10 +138,10 @@ describe('referee', () => {
 // A WebSocket double: records what is sent, the test delivers messages and closes.
 class FakeSocket {
   static all = [];
-  constructor(url) { this.url = url; this.sent = []; this.readyState = 0; FakeSocket.all.push(this); }
+  constructor(url, protocols) { this.url = url; this.protocols = protocols || []; this.protocol = ''; this.sent = []; this.readyState = 0; FakeSocket.all.push(this); }
   send(t) { this.sent.push(t); }
   close() { this.readyState = 3; }
-  accept() { this.readyState = 1; this.onopen(); }
+  accept(protocol = '') { this.protocol = protocol; this.readyState = 1; this.onopen(); }
   deliver(t) { this.onmessage({ data: t }); }
   drop() { this.readyState = 3; this.onclose(); }
 }
@@ -176,13 +176,29 @@ describe('LiveConnection', () => {
     expect(c.send('(dispstart)')).toBe(false);
     expect(t.run()).toEqual([500]);
     expect(FakeSocket.all).toHaveLength(2);
-    FakeSocket.all[1].drop();
-    expect(t.run()).toEqual([1000]);
-    FakeSocket.all[2].accept();
+    expect(FakeSocket.all[1].protocols).toEqual([BATCH_SUBPROTOCOL]);
+    FakeSocket.all[1].drop(); // a handshake that failed with our framing: again at once without it
+    expect(t.run()).toEqual([0]);
+    expect(FakeSocket.all[2].protocols).toEqual([]);
     FakeSocket.all[2].drop();
+    expect(t.run()).toEqual([1000]);
+    FakeSocket.all[3].accept();
+    FakeSocket.all[3].drop();
     expect(t.run()).toEqual([500]); // a connection that opened resets the delay
     c.close();
     expect(t.run()).toEqual([]);
+  });
+  it('splits the batched framing into monitor messages', () => {
+    const got = [];
+    const c = new LiveConnection(liveEndpoint('127.0.0.1:7301'), { WebSocket: FakeSocket, ...timers() },
+      { message: (m) => got.push(m), status: () => {} });
+    c.open();
+    const s = FakeSocket.all[0];
+    expect(s.protocols).toEqual([BATCH_SUBPROTOCOL]);
+    s.accept(BATCH_SUBPROTOCOL);
+    s.deliver('{"show":{"time":1}}\n{"msg":{"time":1,"board":1,"message":"a\\nb"}}');
+    expect(got).toEqual(['{"show":{"time":1}}', '{"msg":{"time":1,"board":1,"message":"a\\nb"}}']);
+    c.close();
   });
   it('knows the endpoints', () => {
     expect(liveEndpoint('ws://h:1/monitor')).toEqual({ kind: 'ws', url: 'ws://h:1/monitor' });
@@ -295,3 +311,137 @@ describe('latency stamps', () => {
     expect(ui.latencies).toEqual([10, 18]);
   });
 });
+
+// ------------------------------------------------------------------ live decision overlay
+const decisionLine = (t, side, unum, extra = {}) => JSON.stringify({
+  t, side, unum, team: 'A', role: 'holder', nodes: 12,
+  chosen: { kind: 'pass', x: 10, y: -2, rating: 1.5, receiver: 9, state: { tactic: 'open_space', x: 11, y: -3, value: 0.5 } },
+  top: [{ kind: 'dribble', x: 5, y: 0, rating: 2, state: { tactic: 'goal', x: 52.5, y: 0, value: 0 } }],
+  states: [{ tactic: 'goal', x: 52.5, y: 0, value: 0 }], ...extra,
+});
+
+describe('live decisions', () => {
+  it('reads a stream line as the replay decoder does', () => {
+    const d = decisionFromLine(decisionLine(7, 'r', 4));
+    expect(d).toMatchObject({ t: 7, object: 15, side: 'r', unum: 4, role: 'holder', nodes: 12 });
+    expect(d.chosen).toEqual({ kind: 'pass', x: 10, y: -2, rating: 1.5, receiver: 9, depth: 1,
+      state: { tactic: 'open_space', x: 11, y: -3, value: 0.5 } });
+    expect(d.top[0]).toMatchObject({ kind: 'dribble', receiver: 0, depth: 1 });
+    expect(decisionFromLine('{"t":1}')).toBeNull();
+    expect(decisionFromLine('not json')).toBeNull();
+    expect(decisionFromLine(decisionLine(1, 'x', 4))).toBeNull();
+    expect(decisionFromLine(JSON.stringify({ t: 1, side: 'l', unum: 2, role: 'chase', chosen: { kind: 'go' } }))).toBeNull();
+  });
+  it('attaches to the show of its cycle, early or late, stoppages in order', () => {
+    const g = new LiveGame();
+    g.ingest(show(1));
+    expect(g.ingestDecision(decisionLine(2, 'l', 7))).toBe(true); // before its show: waits
+    expect(g.pendingDecisions).toHaveLength(1);
+    g.ingest(show(2));
+    expect(g.frames[1].decisions.map((d) => d.object)).toEqual([7]);
+    g.ingest(show(2, { ball: { x: 3, y: 0 } })); // the same show again keeps its decisions
+    expect(g.frames[1].decisions).toHaveLength(1);
+    g.ingest(show(2, { stime: 1 }));
+    g.ingestDecision(decisionLine(2, 'l', 7)); // the second record of cycle 2: the stoppage show
+    expect(g.frames[2].decisions.map((d) => d.object)).toEqual([7]);
+    g.ingest(show(3));
+    g.ingestDecision(decisionLine(1, 'r', 1)); // late: still placed
+    expect(g.frames[0].decisions[0].object).toBe(12);
+    g.ingestDecision(decisionLine(2, 'l', 7)); // a third record of cycle 2: no such show
+    g.ingestDecision('garbage');
+    expect(g.decisionCounts).toEqual({ attached: 3, dropped: 1, bad: 1 });
+  });
+  it('follows live with each player\'s latest decision, and draws it', () => {
+    FakeSocket.all = [];
+    document.body.innerHTML = body;
+    HTMLCanvasElement.prototype.getContext = function () { return this.__ctx || (this.__ctx = recordingContext()); };
+    const app = new App({ document, window, fetch: async () => new Response('{}'), now: () => 0, raf: () => {} });
+    const sources = [];
+    class FakeEventSource {
+      constructor(url) { this.url = url; sources.push(this); }
+      close() {}
+    }
+    const ui = new LiveUi(app, { WebSocket: FakeSocket, EventSource: FakeEventSource, ...timers(),
+      location: { search: '', protocol: 'http:', host: 'v:1' } });
+    ui.connect('127.0.0.1:7304');
+    expect(sources.map((s) => s.url)).toEqual(['http://v:1/api/live/decisions']);
+    const s = FakeSocket.all[0];
+    s.accept();
+    for (let c = 1; c <= 5; ++c) s.deliver(show(c));
+    sources[0].onmessage({ data: decisionLine(3, 'l', 2) });
+    sources[0].onmessage({ data: decisionLine(4, 'r', 5) });
+    // The newest frame (5) has none yet: each player's latest of the last frames.
+    const state = ui.model.current();
+    expect(state.cycle).toBe(5);
+    expect(state.decisions.map((d) => [d.object, d.frame])).toEqual([[16, 3], [2, 2]]);
+    app.frame(16);
+    expect(document.getElementById('field').dataset.decisions).toBe('2');
+    // Stepping back shows the frame's own decisions only.
+    ui.model.seek(2);
+    expect(ui.model.current().decisions.map((d) => d.object)).toEqual([2]);
+    for (let c = 6; c < 6 + LIVE_DECISION_LAG; ++c) s.deliver(show(c));
+    ui.goLive();
+    expect(ui.model.current().decisions).toBeUndefined(); // too old to stand for the newest frame
+  });
+});
+
+// ------------------------------------------------------------------ team graphics
+const tile = (color) => ['8 8 2 1', `a c ${color}`, '. c None', ...Array.from({ length: 8 }, (_, y) => (y === 0 ? 'aaaaaaaa' : 'a.......'))];
+
+describe('team graphics', () => {
+  it('collects tiles from both message forms and draws them in the corners', async () => {
+    const { TeamGraphics, parseTeamGraphicText, parseXpm, colorRuns } = await import('../src/team_graphic.js');
+    const x = parseXpm(tile('#FF0000'));
+    expect(x).toMatchObject({ width: 8, height: 8 });
+    expect(x.pixels[0]).toBe('#ff0000');
+    expect(x.pixels[9]).toBeNull();
+    expect(parseXpm(['8 8 1 1', 'a c #000'])).toBeNull(); // rows missing
+    expect(parseXpm(['2 1 1 1', 'a c #000', 'ab'])).toBeNull(); // unknown colour key
+    expect(parseXpm(['1 1 1 1', 'a c #FFFF00000000', 'a']).pixels).toEqual(['#ff0000']);
+    const text = `(team_graphic_r (1 0 ${tile('#00ff00').map((l) => `"${l}"`).join(' ')}))`;
+    expect(parseTeamGraphicText(text)).toMatchObject({ side: 'r', x: 1, y: 0 });
+    const g = new LiveGame();
+    g.ingest(JSON.stringify({ team_graphic: { side: 'l', x: 0, y: 0, xpm: tile('#ff0000') } }));
+    g.ingest(JSON.stringify({ msg: { time: 0, board: 1, message: text } }));
+    g.ingest(JSON.stringify({ team_graphic: { side: 'l', x: 40, y: 0, xpm: tile('#ff0000') } })); // outside 32 x 8
+    const tg = g.replay.teamGraphics;
+    expect([tg.count('l'), tg.count('r'), tg.rejected]).toEqual([1, 1, 1]);
+    const img = tg.image('r');
+    expect([img.width, img.height]).toEqual([16, 8]); // tile x = 1: the picture from (0, 0)
+    expect(img.pixels[8]).toBe('#00ff00');
+    expect(img.pixels[0]).toBeNull();
+    expect(colorRuns(tg.image('l'))[0]).toEqual({ x: 0, y: 0, w: 8, color: '#ff0000' });
+    expect(tg.add({ side: 'l', x: 0, y: 0, xpm: ['4 4 1 1', 'a c #000', 'aaaa', 'aaaa', 'aaaa', 'aaaa'] })).toBe(false);
+
+    document.body.innerHTML = body;
+    const contexts = [];
+    HTMLCanvasElement.prototype.getContext = function () { if (!this.__ctx) { this.__ctx = recordingCalls(); contexts.push(this.__ctx); } return this.__ctx; };
+    const app = new App({ document, window, fetch: async () => new Response('{}'), now: () => 0, raf: () => {} });
+    g.ingest(show(1));
+    app.show(g.replay, 'live', new LiveModel(g));
+    app.frame(0);
+    expect(document.getElementById('field').dataset.teamGraphics).toBe('1,1');
+    const main = document.getElementById('field').__ctx;
+    expect(main.calls.filter((c) => c[0] === 'drawImage')).toHaveLength(2);
+    const painted = contexts.filter((c) => c !== main).flatMap((c) => c.calls.filter((k) => k[0] === 'fillRect'));
+    expect(painted.length).toBe(2 * 8); // one run per row of each tile (row 0 whole, then one pixel)
+    // A replay carries them as board messages.
+    const replay = { ...g.replay, teamGraphics: undefined, messages: [{ frame: 0, board: 1, text }] };
+    app.show(replay, 'x.rcg');
+    app.frame(16);
+    expect(document.getElementById('field').dataset.teamGraphics).toBe('0,1');
+  });
+});
+
+function recordingCalls() {
+  const calls = [];
+  return new Proxy({}, {
+    get(target, prop) {
+      if (prop in target) return target[prop];
+      if (prop === 'calls') return calls;
+      if (prop === 'measureText') return (t) => ({ width: 6 * String(t).length });
+      return (...args) => { calls.push([prop, ...args]); };
+    },
+    set(target, prop, value) { target[prop] = value; return true; },
+  });
+}
