@@ -17,6 +17,7 @@
 #include "gliders/log/replay.h"
 #include "gliders/log/stats.h"
 #include "gliders/view/formations.h"
+#include "gliders/view/decision_tail.h"
 #include "gliders/view/live.h"
 #include "gliders/view/reports.h"
 #include "gliders/view/server.h"
@@ -62,6 +63,7 @@ Run add_view(CLI::App& app) {
     std::string open;
     std::string live;
     int live_version = 5;
+    std::string live_debug;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("view", "Serve the HTML5 log player for the replays and rcg logs in DIR");
@@ -83,6 +85,9 @@ Run add_view(CLI::App& app) {
   sub->add_option("--live", opt->live,
                   "HOST:PORT of a running rcssserver 19 (ours or the real one): watch and referee it live in the "
                   "player (/?live=); this monitor's shows go to the browsers, their referee commands to the server");
+  sub->add_option("--live-debug", opt->live_debug,
+                  "DIR where our running players write their decision streams (gliders player --debug DIR): "
+                  "the live page draws them (/api/live/decisions)");
   sub->add_option("--live-version", opt->live_version, "monitor protocol of --live")
       ->check(CLI::Range(3, 5))
       ->capture_default_str();
@@ -129,6 +134,17 @@ Run add_view(CLI::App& app) {
       }
       o.live = relay.get();
     }
+    std::unique_ptr<view::DecisionTail> tail;
+    if (!opt->live_debug.empty()) {
+      view::DecisionTailOptions to;
+      to.dir = opt->live_debug;
+      tail = std::make_unique<view::DecisionTail>(std::move(to));
+      if (auto r = tail->start(); !r) {
+        fmt::print(stderr, "gliders view: {}\n", r.error().to_string());
+        return 1;
+      }
+      o.decisions = tail.get();
+    }
     view::Server server(o, convert_rcg);
     auto port = server.bind();
     if (!port) {
@@ -150,10 +166,11 @@ Run add_view(CLI::App& app) {
       fmt::print("gliders view: {} tournament report(s) at http://{}:{}/reports\n", reports->size(), o.host, *port);
     std::fflush(stdout);
 
-    std::thread watcher([&server, &relay, signals] {
+    std::thread watcher([&server, &relay, &tail, signals] {
       int sig = 0;
       sigwait(&signals, &sig);
       if (relay) relay->stop();  // ends the event streams, which would hold the server's workers
+      if (tail) tail->stop();
       server.stop();
     });
     auto ran = server.run();

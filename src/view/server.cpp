@@ -9,6 +9,7 @@
 #include <sstream>
 #include <thread>
 
+#include "gliders/view/decision_tail.h"
 #include "gliders/view/live.h"
 #include "gliders/view/reports.h"
 #include "gliders/view/server.h"
@@ -139,6 +140,21 @@ struct Server::Impl {
     });
   }
 
+  void add_decision_route() {
+    DecisionTail* tail = options.decisions;
+    http.Get("/api/live/decisions", [tail](const httplib::Request&, httplib::Response& res) {
+      auto sub = tail->subscribe();
+      res.set_header("Cache-Control", "no-store");
+      res.set_chunked_content_provider("text/event-stream", [tail, sub](std::size_t, httplib::DataSink& sink) {
+        if (tail->stopped()) return false;
+        std::string chunk;
+        for (const std::string& m : tail->next(*sub, std::chrono::milliseconds(500))) chunk += "data: " + m + "\n\n";
+        if (chunk.empty()) chunk = ": idle\n\n";
+        return sink.write(chunk.data(), chunk.size());
+      });
+    });
+  }
+
   void setup_routes() {
     add_report_routes(http, options);  // /reports, /report/... (reports.h)
     add_formation_routes(http, options);  // /api/formation... (formations.h)
@@ -152,6 +168,7 @@ struct Server::Impl {
       serve_static(req.matches[1].str(), res);
     });
     if (options.live) add_live_routes();
+    if (options.decisions) add_decision_route();
     http.Get("/api/list", [this](const httplib::Request&, httplib::Response& res) {
       auto logs = list_logs(options.root, options.max_depth, options.cache_dir);
       if (!logs) return send_error(res, 500, logs.error().to_string());

@@ -6,7 +6,7 @@ if(NOT TARGET gliders_view)
 endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
-add_executable(view_tests paths_test.cpp server_test.cpp formation_routes_test.cpp)
+add_executable(view_tests paths_test.cpp server_test.cpp formation_routes_test.cpp decision_tail_test.cpp)
 target_link_libraries(view_tests PRIVATE gliders_view PkgConfig::HTTPLIB nlohmann_json::nlohmann_json
   GTest::gtest_main Threads::Threads gliders_warnings)
 target_compile_definitions(view_tests PRIVATE GLIDERS_FIXTURES="${GLIDERS_FIXTURES}")

@@ -17,6 +17,7 @@ namespace gliders::view {
 namespace fs = std::filesystem;
 
 class LiveRelay;  // live.h
+class DecisionTail;  // decision_tail.h
 
 /// What a file under the served directory is, judged by its name.
 enum class FileKind { Other, Replay, Rcg };
@@ -76,6 +77,9 @@ struct ServerOptions {
   /// `gliders view --live`: the relay behind /api/live/events (server-sent events, one JSON
   /// monitor message each) and POST /api/live/command (a monitor command); null = no live routes.
   LiveRelay* live = nullptr;
+  /// `gliders view --live-debug DIR`: our running players' decision streams behind
+  /// /api/live/decisions (server-sent events, one stream line each); null = 404 there.
+  DecisionTail* decisions = nullptr;
 };
 
 /// The HTTP server. Routes:

@@ -122,16 +122,22 @@ function expectedScreen(ball, cssW, cssH) {
   return { x: cssW / 2 + ball.x * s, y: cssH / 2 + ball.y * s };
 }
 
-async function startTeams(port) {
+async function startTeams(port, debugDir = '') {
   for (const team of ['LiveL', 'LiveR']) {
-    // start.sh backgrounds 11 players and returns; they stay in its process group.
-    await start('/bin/sh', [join(repo, 'team', 'start.sh'), '-h', '127.0.0.1', '-p', String(port), '-t', team, '-C', '-b', BIN], null);
-    await sleep(300);
+    // start.sh backgrounds 11 players and returns; they stay in its process group. With a debug
+    // directory, the right team's last three players write their decision streams there.
+    const n = debugDir && team === 'LiveR' ? 8 : 11;
+    await start('/bin/sh', [join(repo, 'team', 'start.sh'), '-h', '127.0.0.1', '-p', String(port), '-t', team, '-C', '-n', String(n), '-b', BIN], null);
+    await sleep(n === 11 ? 300 : 1500);
+    for (let i = n; i < 11; ++i) {
+      await start(BIN, ['player', '--team', team, '--host', '127.0.0.1', '--port', String(port), '--debug', debugDir], null);
+      await sleep(100);
+    }
   }
 }
 
 /// The checks on one live page against the UDP monitor's view of the same server.
-async function checkLivePage(page, url, mon, label) {
+async function checkLivePage(page, url, mon, label, withDecisions = false) {
   await page.goto(url);
   await waitFor(`${label}: the page live`, () => page.evaluate(() => document.body.dataset.live === 'open'), 20000);
   await waitFor(`${label}: the kick-off`, () => page.evaluate(() => Number(document.getElementById('field').dataset.cycle) > 5), 60000);
@@ -139,6 +145,20 @@ async function checkLivePage(page, url, mon, label) {
   await sleep(1500);
   const c2 = await page.evaluate(() => Number(document.getElementById('field').dataset.cycle));
   check(`${label}: the cycle advances`, c2 > c1, `${c1} then ${c2}`);
+  if (withDecisions) {
+    // Our players' decision streams (gliders view --live-debug): the overlay draws them live.
+    let seen = { arrows: 0, cycle: 0, text: '' };
+    const end = Date.now() + 30000;
+    while (Date.now() < end && !(seen.arrows > 0)) {
+      seen = await page.evaluate(() => {
+        const c = document.getElementById('field');
+        return { arrows: Number(c.dataset.decisions), cycle: Number(c.dataset.cycle), text: c.dataset.decisionText };
+      });
+      if (!(seen.arrows > 0)) await sleep(200);
+    }
+    check(`${label}: the live decision overlay draws our players' decisions`, seen.arrows > 0 && seen.arrows <= 3,
+      `${seen.arrows} arrows at cycle ${seen.cycle}`);
+  }
   // The drawn ball against the server's show of the cycle drawn (several samples).
   let good = 0;
   let compared = 0;
@@ -223,7 +243,9 @@ async function main() {
     page.on('pageerror', (e) => errors.push(e.message));
     // 1. Our server, WebSocket; the page from a plain `gliders view`.
     {
-      const view = await start(BIN, ['view', work, '--host', '127.0.0.1', '--port', '0', '--cache', join(work, 'cache')], /http:\/\/127\.0\.0\.1:(\d+)\//);
+      const debugDir = join(work, 'debug');
+      const view = await start(BIN, ['view', work, '--host', '127.0.0.1', '--port', '0', '--cache', join(work, 'cache'),
+        '--live-debug', debugDir], /http:\/\/127\.0\.0\.1:(\d+)\//);
       const viewBase = `http://127.0.0.1:${view.match[1]}/`;
       const [port, coach, olcoach, ws] = [await freeUdpPort(), await freeUdpPort(), await freeUdpPort(), await freeTcpPort()];
       await start(BIN, ['server', '--seed', '3', 'server::synch_mode=true', 'server::auto_mode=true', 'server::half_time=300',
@@ -231,8 +253,8 @@ async function main() {
         `server::coach_port=${coach}`, `server::olcoach_port=${olcoach}`, `server::ws_port=${ws}`,
         `server::game_log_dir=${work}`, `server::text_log_dir=${work}`], /WebSocket monitors at ws:\/\//);
       const mon = udpMonitor(port);
-      await startTeams(port);
-      await checkLivePage(page, `${viewBase}?live=127.0.0.1:${ws}`, mon, 'gliders server (WebSocket)');
+      await startTeams(port, debugDir);
+      await checkLivePage(page, `${viewBase}?live=127.0.0.1:${ws}`, mon, 'gliders server (WebSocket)', true);
       mon.close();
       killAll();
       await sleep(500);
@@ -262,7 +284,9 @@ async function main() {
   } finally {
     if (context) await context.close().catch(() => {});
     killAll();
-    rmSync(work, { recursive: true, force: true });
+    // A server killed by SIGTERM may still write its logs while the folder is removed.
+    await sleep(300);
+    rmSync(work, { recursive: true, force: true, maxRetries: 10, retryDelay: 200 });
   }
 }
 
