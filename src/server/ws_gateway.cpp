@@ -189,7 +189,10 @@ struct Session : std::enable_shared_from_this<Session> {
     queued += text->size();
     queue.push_back(text);
     if (batched) {
-      if (!writing && !batch_waiting) g.batch_later(shared_from_this());
+      // A reader that keeps up must not lose shows to the pacing: half the drop threshold
+      // waiting goes out at once.
+      if (!writing && queued >= g.opt.drop_shows_above / 2) write_batch();
+      else if (!writing && !batch_waiting) g.batch_later(shared_from_this());
     } else if (!writing) {
       do_write();
     }
@@ -197,7 +200,7 @@ struct Session : std::enable_shared_from_this<Session> {
 
   /// Batched connections: everything queued as one message, the parts joined by '\n'.
   void write_batch() {
-    batch_waiting = false;
+    batch_waiting = false;  // (a timer that still holds it finds nothing to do, or the next batch)
     if (closed || writing || queue.empty()) return;
     writing = true;
     batch.clear();
