@@ -235,7 +235,7 @@ async function main() {
       }
     }
     const med = (n, tag, f = (x) => x.cps) => { const v = rows.filter((x) => x.n === n && x.tag === tag).map(f).sort((a, b) => a - b); return v[Math.floor(v.length / 2)]; };
-    for (const [tag] of bins) {
+    for (const [tag] of REPEATS > 0 ? bins : []) { // --repeats 0: the latency run only
       const p = tag ? `${tag}: ` : '';
       console.log(`${p}median: 0 watchers ${med(0, tag).toFixed(1)} cycles/s, ${WATCHERS} watchers ${med(WATCHERS, tag).toFixed(1)} cycles/s (${(100 * (med(WATCHERS, tag) / med(0, tag) - 1)).toFixed(1)}%)`);
       const s0 = med(0, tag, (x) => x.cpu.server), s1 = med(WATCHERS, tag, (x) => x.cpu.server);
