@@ -596,14 +596,17 @@ struct Stadium::Impl {
       return true;
     }
     // -1 is JSON, served over WebSocket only (rcssserver 20; 19.0.0 has no JSON monitor).
-    const bool json = version == -1.0 && websockets.count(ep) != 0;
-    if (!json && !(version >= 1.0 && version < 6.0)) {  // (int)version in 1..5 (NaN fails too)
+    const bool ws = websockets.count(ep) != 0;
+    const bool json = version == -1.0 && ws;
+    // the binary protocols (1, 2) over UDP only: a WebSocket monitor is a browser (JSON or text)
+    const bool binary = !ws && version >= 1.0 && version < 3.0;
+    if (!json && !binary && !(version >= 3.0 && version < 6.0)) {  // NaN fails too
       send(ep, "(error illegal_client_version)");
       return true;
     }
     accept(ep, ClientKind::Monitor, static_cast<int>(monitors.size()), version);
     monitors.push_back(ep);
-    if (version < 3.0) {
+    if (binary) {
       // v1 gets shows only; v2 the parameter records first (InitSenderMonitorV2).
       if (version >= 2.0) {
         send_binary(ep, binary_monitor::server_params_v2(w().sp));
