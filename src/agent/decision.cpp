@@ -183,11 +183,13 @@ void BaseBrain::remember(const Scene& s) {
     if ((s.ball.vel - expected).r() > 0.4 + 0.1 * s.ball.vel.r()) {
       double best = kKickerSearchDist;
       for (const auto* list : {&s.teammates, &s.opponents})
-        for (const auto& p : *list)
-          if (p.pos_count <= 5 && p.pos.dist(mem_.prev_ball_pos) < best) {
-            best = p.pos.dist(mem_.prev_ball_pos);
+        for (const auto& p : *list) {
+          const double d = p.pos.dist(mem_.prev_ball_pos);
+          if (p.pos_count <= 5 && d < best) {
+            best = d;
             mem_.last_toucher = list == &s.teammates ? Team::Ours : Team::Theirs;
           }
+        }
     }
   }
   if (mem_.last_body == BodyCommand::Kick) mem_.last_toucher = Team::Ours;

@@ -315,9 +315,6 @@ constexpr double kFoulSafety = 0.2;     ///< m of error allowed in the foul geom
 constexpr double kFoulSafetyDeg = 10.0; ///< degrees of error in his body direction
 constexpr int kClearSteps = 30;      ///< steps of a clear's path that are checked
 constexpr int kClearMarginCap = 8;   ///< steps of margin beyond which a clear is as safe as it gets
-}  // namespace
-
-namespace {
 
 /// How good a clear with the ball's velocity `vel` is (higher is better), and where the ball
 /// stops or leaves the pitch: the steps of margin before an opponent reaches its path, then the
