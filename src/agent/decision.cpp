@@ -108,6 +108,8 @@ constexpr double kClearPressureDist = 5.0;  ///< m: an opponent this close to th
 constexpr int kClearMargin = 3;             ///< a keep with less margin (steps) is cleared instead
 constexpr double kKickerSearchDist = 2.5;  ///< m: who kicked is looked for this close to the ball
 constexpr int kClearPassMargin = 2;         ///< a pass with less margin (steps) is cleared instead
+constexpr double kDribbleContestX = -10.0;  ///< contests_dribble: the ball this deep in our half
+constexpr int kDribbleContestSteps = 4;     ///< ... and we reach it at most this many steps after him
 
 bool is_before_kick_off(const GameMode& m) {
   return m.type == PlayModeType::BeforeKickOff || m.type == PlayModeType::AfterGoal;
@@ -378,12 +380,25 @@ Act BaseBrain::without_ball(const Scene& s) {
   const int self_min = table.self.steps, mate_min = table.teammate.steps, opp_min = table.opponent.steps;
   // chase the ball when we get there first or nearly so; a ball the opponent controls well
   // before us is pressed (goal side) instead of chased from behind
-  const bool chase = self_min <= 3 || (self_min <= mate_min && self_min < opp_min + 3);
+  const bool chase = self_min <= 3 || (self_min <= mate_min && self_min < opp_min + 3) ||
+                     contests_dribble(s, table);
   if (!locked && s.ball.known() && self_min < kUnknownCount && mate_min > 0 && chase)
     if (auto a = body_intercept(s, table)) return *a;
   if (!locked && s.ball.known())
     if (auto a = block(s, table)) return *a;
   return position_by_formation(s);
+}
+
+bool contests_dribble(const Scene& s, const InterceptTable& table) {
+  // A dribbler in our half kicks the ball a few metres ahead and runs after it: between his
+  // kicks the ball is free. The first of us to its path, from goal side or level with it,
+  // contests it even when he gets there a few steps after the dribbler: waiting beside him
+  // (the block point is never reached in time by a defender as fast as he is) lets him run on
+  // to our corner flag.
+  if (s.ball.pos.x > kDribbleContestX || s.ball.vel.r() < 0.3 || s.ball.vel_count > 2) return false;
+  if (table.opponent.steps > 3 || table.self.steps > table.teammate.steps) return false;
+  if (table.self.steps > table.opponent.steps + kDribbleContestSteps) return false;
+  return s.self.pos.x <= s.ball.pos.x + 1.0;  // not from behind: he never catches up
 }
 
 std::optional<Act> BaseBrain::block(const Scene& s, const InterceptTable& table) {
@@ -436,6 +451,9 @@ Act BaseBrain::goalie(const Scene& s) {
           if (auto k = execute_plan(s, *p)) return k->named("goalie_pass");
       if (auto k = execute_plan(s, clear_plan(s))) return k->named("goalie_clear");
     }
+    // a shot on our goal: run to where he can catch it (the catch above happens on arrival)
+    if (mem_.last_toucher != Team::Ours && !(mem_.setplay_kicked && mem_.dashed_since_kick))
+      if (auto a = goalie_save(s)) return *a;
     const InterceptTable table = intercept_table(s);
     const bool in_area = table.self.point.x < -kPenaltyAreaX + 1.0 && std::fabs(table.self.point.y) < kPenaltyAreaHalfWidth;
     if (in_area && table.self.steps <= table.teammate.steps && table.self.steps < table.opponent.steps + 3 &&
@@ -453,9 +471,11 @@ Act BaseBrain::goalie(const Scene& s) {
     }
   }
   GoToOptions opt;
-  opt.dist_thr = 0.7;
+  opt.dist_thr = 0.5;
+  // with the ball in our half a late step to the new angle is a goal: his stamina is rarely short
+  opt.save_stamina = s.ball.pos.x > 0.0;
   if (auto g = go_to_point(s, goalie_position(s), opt)) return g->named("goalie_position");
-  if (auto t = turn_to_point(s, s.ball.pos, 15.0)) return t->named("goalie_face");
+  if (auto t = goalie_stance(s)) return t->named("goalie_face");
   return Act{}.named("goalie_wait");
 }
 

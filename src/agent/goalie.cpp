@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "gliders/agent/decision.h"
+#include "gliders/agent/intercept.h"
 #include "gliders/agent/kick.h"
 #include "gliders/core/angle.h"
 
@@ -56,6 +57,74 @@ std::optional<Act> goalie_catch(const Scene& s, bool back_pass_risk) {
   dir = dir + (dir > 0.0 ? -aside : aside);
   if (dir < s.sp.min_catch_angle || dir > s.sp.max_catch_angle) return std::nullopt;
   return Act::catch_ball(dir).named("catch");
+}
+
+std::optional<ShotSave> shot_save_point(const Scene& s) {
+  if (!s.self.goalie || s.ball.vel_count > 2 || s.ball.vel.r() < 0.5) return std::nullopt;
+  const double mouth = s.sp.goal_width / 2.0 + 1.0;  // a shot at the post may still go in
+  constexpr int kMaxSteps = 40;
+  Vec2 path[kMaxSteps + 1];
+  Vec2 p = s.ball.pos, v = s.ball.vel;
+  int line_step = 0;
+  for (int n = 1; n <= kMaxSteps; ++n) {
+    p += v;
+    v *= s.sp.ball_decay;
+    path[n] = p;
+    if (p.x < -kPitchHalfLength) {
+      line_step = n;
+      break;
+    }
+    if (std::fabs(p.y) > kPitchHalfWidth || v.r() < 0.05) return std::nullopt;
+  }
+  if (line_step == 0) return std::nullopt;
+  // where the path crosses the goal line
+  const Vec2 a = line_step > 1 ? path[line_step - 1] : s.ball.pos, b = path[line_step];
+  const double t = (-kPitchHalfLength - a.x) / (b.x - a.x);
+  if (std::fabs(a.y + (b.y - a.y) * t) > mouth) return std::nullopt;
+  // the catch reaches a ball a little beyond the reliable length near the rectangle's corner,
+  // but the reliable length is what succeeds every time
+  const double reach = s.self_type.reliable_catchable_length(s.sp) - 0.1;
+  std::optional<ShotSave> best;
+  for (int n = 1; n < line_step; ++n) {
+    const Vec2 q = path[n];
+    if (!(q.x < -kPenaltyAreaX && std::fabs(q.y) < kPenaltyAreaHalfWidth)) continue;
+    const int r = player_reach_steps(s.self_type, s.sp, s.self.pos, s.self.vel, s.self.body, q, reach, true, n + 10);
+    if (r <= n) return ShotSave{q, n, r, true};
+    // no catch in time: the path point nearest to him, where the less reliable part of the
+    // catch area or his body may still stop it
+    if (!best || q.dist(s.self.pos) < best->point.dist(s.self.pos)) best = ShotSave{q, n, r, false};
+  }
+  if (!best) {
+    // in the goal area already past every point: the line itself
+    const Vec2 q = path[line_step - 1];
+    best = ShotSave{q, line_step - 1, 0, false};
+  }
+  return best;
+}
+
+std::optional<Act> goalie_save(const Scene& s) {
+  const auto save = shot_save_point(s);
+  if (!save) return std::nullopt;
+  GoToOptions opt;
+  opt.dist_thr = 0.3;
+  opt.save_stamina = false;
+  opt.max_power = s.sp.max_dash_power;
+  if (auto g = go_to_point(s, save->point, opt)) return g->named(save->reachable ? "goalie_save" : "goalie_dive");
+  if (auto t = turn_to_point(s, s.ball.pos, 30.0)) return t->named("goalie_save_face");
+  return Act{}.named("goalie_save_wait");
+}
+
+std::optional<Act> goalie_stance(const Scene& s) {
+  // a shot goes past him to one side: dashing along his body is the fastest way there, so the
+  // body stands across the ball's line (the nearer of the two ways round); the neck keeps the
+  // ball in view
+  const double to_ball = (s.ball.pos - s.self.pos).th();
+  const double left = normalize_deg(to_ball + 90.0), right = normalize_deg(to_ball - 90.0);
+  const double want = std::fabs(normalize_deg(left - s.self.body)) <= std::fabs(normalize_deg(right - s.self.body)) ? left : right;
+  const double angle = normalize_deg(want - s.self.body);
+  if (std::fabs(angle) <= 15.0) return std::nullopt;
+  const double m = angle * (1.0 + s.self_type.inertia_moment * s.self.vel.r());
+  return Act::turn(std::clamp(m, s.sp.minmoment, s.sp.maxmoment));
 }
 
 Act goalie_free_kick(const Scene& s, const GoalieFreeKickState& st, int wait) {

@@ -247,3 +247,83 @@ TEST(Penalty, TakerShootsOthersWait) {
 
 }  // namespace
 }  // namespace gliders::agent
+
+namespace gliders::agent {
+namespace {
+
+using testing::make_scene;
+using testing::player;
+using testing::simulate;
+
+/// Plays the goalie against a shot (ball moving freely) until it crosses the line or he
+/// catches; returns whether he caught it.
+bool goalie_stops(Vec2 goalie_pos, double body, Vec2 ball, Vec2 vel) {
+  BaseBrain b;
+  Scene s = make_scene(goalie_pos, body, ball, vel);
+  s.self.unum = 1;
+  s.self.goalie = true;
+  s.opponents.push_back(player(Team::Theirs, 9, ball - vel.with_length(0.7)));  // the shooter
+  for (int i = 0; i < 30; ++i) {
+    const Act a = b.decide(s);
+    if (a.body == BodyCommand::Catch) return true;
+    simulate(s, a);
+    s.opponents.back().pos = {-30.0, 20.0};  // the shooter is no longer at the ball
+    if (s.ball.pos.x < -kPitchHalfLength) return false;
+  }
+  return false;
+}
+
+TEST(GoalieSave, FindsACatchPointOnAShotWideOfHim) {
+  // a shot from 12 m to the far corner, 3.5 m beside the goalie: two turns would be too late,
+  // a run along the goal line reaches the ball's path
+  Scene s = make_scene({-49.5, 0.0}, 90.0, {-40.0, 4.0}, Vec2{-12.5, -9.5}.with_length(2.7));
+  s.self.goalie = true;
+  const auto save = shot_save_point(s);
+  ASSERT_TRUE(save.has_value());
+  EXPECT_TRUE(save->reachable);
+  EXPECT_LE(save->reach_steps, save->ball_steps);
+  EXPECT_LT(save->point.x, -kPenaltyAreaX);
+}
+
+TEST(GoalieSave, NoSaveForABallGoingWide) {
+  Scene s = make_scene({-49.5, 0.0}, 90.0, {-40.0, 4.0}, Vec2{-12.5, 12.0}.with_length(2.7));
+  s.self.goalie = true;
+  EXPECT_FALSE(shot_save_point(s).has_value());
+  s.ball.vel = {0.2, 0.0};  // away from the goal
+  EXPECT_FALSE(shot_save_point(s).has_value());
+}
+
+TEST(GoalieSave, CatchesShotsHeCanReach) {
+  // shots at either corner from 12 m, the goalie on his line facing across: he runs and catches
+  EXPECT_TRUE(goalie_stops({-49.5, 0.0}, 90.0, {-40.0, 4.0}, Vec2{-12.5, -9.5}.with_length(2.7)));
+  EXPECT_TRUE(goalie_stops({-49.5, 0.0}, 90.0, {-40.0, -4.0}, Vec2{-12.5, 9.5}.with_length(2.7)));
+  EXPECT_TRUE(goalie_stops({-49.5, 1.0}, -80.0, {-41.0, 0.0}, Vec2{-11.5, -3.0}.with_length(2.8)));
+  // facing the shooter he must turn first: the same shot is then too fast
+  EXPECT_FALSE(goalie_stops({-49.5, 1.0}, 0.0, {-41.0, 0.0}, Vec2{-11.5, -3.0}.with_length(2.8)));
+  // 4.3 m beside him from 8.5 m: too far
+  EXPECT_FALSE(goalie_stops({-49.5, 1.0}, 0.0, {-41.0, 0.0}, Vec2{-11.5, -5.0}.with_length(2.8)));
+}
+
+TEST(GoalieSave, StandsAcrossTheBallsLineAtHisPosition) {
+  BaseBrain b;
+  Scene s = make_scene({-49.0, 0.0}, 180.0, {-30.0, 0.0});
+  s.self.unum = 1;
+  s.self.goalie = true;
+  s.opponents.push_back(player(Team::Theirs, 9, {-29.0, 0.0}));
+  s.self.pos = goalie_position(s);
+  for (int i = 0; i < 5; ++i) simulate(s, b.decide(s));
+  const double rel = std::fabs(normalize_deg((s.ball.pos - s.self.pos).th() - s.self.body));
+  EXPECT_NEAR(rel, 90.0, 15.0);
+}
+
+TEST(GoalieSave, AShotFromCloseInTheCornerIsBeyondHim) {
+  // 4 m out, straight into the far corner: no catch point is reachable in time
+  Scene s = make_scene({-51.5, 2.0}, 90.0, {-48.5, 3.0}, Vec2{-4.0, -9.5}.with_length(2.8));
+  s.self.goalie = true;
+  const auto save = shot_save_point(s);
+  ASSERT_TRUE(save.has_value());
+  EXPECT_FALSE(save->reachable);
+}
+
+}  // namespace
+}  // namespace gliders::agent

@@ -84,6 +84,47 @@ TEST(Block, TheDefenderAheadBlocksNotTheOneBehind) {
   EXPECT_TRUE(a.label.rfind("block", 0) == 0 || a.label == "tackle") << a.label;
 }
 
+TEST(Block, AWingerRunningDownTheLineIsMetOnHisWayNotOnTheLineToTheGoal) {
+  // recorded against helios-base: their winger kicks the ball ahead along the touch line at
+  // y = -30; our full back stood on the line from him to our goal (y = -24) and ran beside
+  // him for 40 m to the corner
+  Scene s = make_scene({-18.0, -23.3}, 180.0, {-18.8, -30.6}, {-1.22, 0.02});
+  s.self.unum = 4;
+  s.opponents.push_back(player(Team::Theirs, 10, {-16.7, -31.2}, 180.0));
+  s.opponents.back().vel = {-0.5, 0.0};
+  const Vec2 dir = dribble_direction(s, {-19.5, -30.6});
+  EXPECT_LT(dir.x, -0.9);  // mostly down the line
+  const auto plan = block_plan(s, intercept_table(s));
+  ASSERT_TRUE(plan.has_value());
+  EXPECT_EQ(plan->blocker, 4);
+  EXPECT_LT(plan->point.y, -27.0);  // on his way down the line
+  EXPECT_LT(plan->point.x, -19.0);  // ahead of him
+  // a slow ball says nothing about his way: straight at the goal
+  s.ball.vel = {-0.1, 0.0};
+  const Vec2 straight = dribble_direction(s, {-19.5, -30.6});
+  EXPECT_NEAR(straight.th(), (Vec2{-52.5, 0.0} - Vec2{-19.5, -30.6}).th(), 1e-9);
+}
+
+TEST(Block, TheFullBackBesideAWingerContestsHisFreeBall) {
+  // recorded against helios-base: the winger's ball runs 1-2 m ahead of him down the line;
+  // our full back, level and 2.5 m inside, gets to it a few steps after him
+  Scene s = make_scene({-44.5, 23.3}, 150.0, {-45.2, 25.7}, {-0.57, -0.11});
+  s.self.unum = 5;
+  s.opponents.push_back(player(Team::Theirs, 9, {-44.4, 26.1}, 180.0));
+  s.opponents.back().vel = {-0.6, 0.0};
+  const InterceptTable t = intercept_table(s);
+  EXPECT_TRUE(contests_dribble(s, t)) << t.self.steps << " " << t.teammate.steps << " " << t.opponent.steps;
+  BaseBrain b;
+  EXPECT_EQ(b.decide(s).label.rfind("intercept", 0), 0u) << b.decide(s).label;
+  // from behind him, he never catches up: no contest
+  s.self.pos = {-38.0, 26.0};
+  EXPECT_FALSE(contests_dribble(s, intercept_table(s)));
+  // in their half: no contest either
+  Scene far = make_scene({8.6, 23.3}, 180.0, {4.8, 25.7}, {-0.57, -0.11});
+  far.opponents.push_back(player(Team::Theirs, 9, {5.6, 26.1}, 180.0));
+  EXPECT_FALSE(contests_dribble(far, intercept_table(far)));
+}
+
 TEST(Block, NoBlockWhenWeGetTheBallFirst) {
   Scene s = make_scene({-20, 0}, 0.0, {-19, 0});
   s.opponents.push_back(player(Team::Theirs, 9, {-10, 0}, 180.0));

@@ -87,6 +87,10 @@ class BaseBrain : public Brain {
 
 std::unique_ptr<Brain> make_base_brain(BaseConfig cfg = {});
 
+/// A dribbler's free ball in our half that self should run at although the dribbler gets to it
+/// first (by at most a few steps): self is our fastest to it and not behind it.
+bool contests_dribble(const Scene& s, const InterceptTable& table);
+
 /// The kick that carries out a plan (smart kick towards plan.target at plan.first_speed).
 std::optional<Act> execute_plan(const Scene& s, const KickPlan& plan);
 

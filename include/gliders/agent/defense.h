@@ -17,7 +17,13 @@ struct BlockDef {
   int horizon = 40;             ///< steps of his way that are tried
   double control = 0.9;         ///< m: within this of the way counts as blocking it
   double goal_side = 1.0;       ///< m: the block point stands this far goal side of the way
-  int max_dribbler_steps = 4;   ///< the opponent must control the ball within this many steps
+  /// the opponent must control the ball within this many steps (a dribbler who kicks the ball
+  /// far ahead of him needs up to about ten)
+  int max_dribbler_steps = 12;
+  /// How much his way follows the ball's current direction rather than the line to our goal
+  /// (0 = straight at the goal; a winger runs down the line first and cuts in late).
+  double heading_weight = 0.7;
+  double heading_min_speed = 0.4;  ///< m/step: a slower ball says nothing about his way
 };
 
 inline BlockDef DefaultBlockDef() { return {}; }
@@ -31,6 +37,12 @@ struct BlockPlan {
 /// The dribbler's position after `t` steps: from where he controls the ball, straight for the
 /// centre of our goal at the dribble speed (his first `start` steps spent reaching the ball).
 Vec2 dribbler_position(Vec2 start_point, int start, int t, const BlockDef& def = DefaultBlockDef());
+/// The same along `dir` (a unit vector), kept on the pitch.
+Vec2 dribbler_position(Vec2 start_point, Vec2 dir, int start, int t, const BlockDef& def = DefaultBlockDef());
+/// The direction of his way from `start`: the line to our goal, turned towards the direction
+/// the ball moves in when it moves fast enough (a dribble kicked ahead of him) and not away
+/// from our goal.
+Vec2 dribble_direction(const Scene& s, Vec2 start, const BlockDef& def = DefaultBlockDef());
 
 /// The block against the opponent who gets to the ball first, if he controls it soon: the
 /// earliest step of his way that some field player of ours (self included, goalie excluded)

@@ -15,6 +15,26 @@ Vec2 goalie_position(const Scene& s);
 /// catch would be a back-pass offence, so it is not attempted).
 std::optional<Act> goalie_catch(const Scene& s, bool back_pass_risk);
 
+/// A ball on its way into our goal (between the posts, with a margin) that the goalie may catch:
+/// the earliest point of its path inside our penalty area that he reaches within his catch
+/// length by the step the ball gets there. `reachable` is false when no point is reached in
+/// time; `point` is then the path point he comes closest to being in time for (the best try).
+struct ShotSave {
+  Vec2 point;
+  int ball_steps = 0;  ///< steps from now until the ball is at `point`
+  int reach_steps = 0; ///< steps the goalie needs to be within catch length of `point`
+  bool reachable = false;
+};
+/// nullopt when the ball's velocity is unknown or its path does not enter the goal mouth.
+std::optional<ShotSave> shot_save_point(const Scene& s);
+/// The goalie's answer to a shot (shot_save_point): a full-power run to the catch point,
+/// nullopt when there is no shot. Once there, he waits facing the ball for the catch.
+std::optional<Act> goalie_save(const Scene& s);
+
+/// At his position: turn the body across the line to the ball (nullopt when it is within 15
+/// degrees of that), so that a shot to either side is met by dashing forwards or backwards.
+std::optional<Act> goalie_stance(const Scene& s);
+
 struct GoalieFreeKickState {
   int mode_cycles = 0;  ///< cycles since the free kick started
   int moves_done = 0;   ///< moves done since the catch
