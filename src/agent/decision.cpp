@@ -304,7 +304,32 @@ std::optional<Act> execute_first(const Scene& s, const ActionCandidate& a) {
 
 }  // namespace
 
+namespace {
+
+/// The ball runs at our goal through our feet (a shot, a deflection): one kick that turns it
+/// away now. A plan of several kicks would let it run on, and an unchecked one may even
+/// speed it into the goal.
+std::optional<Act> turn_away_from_goal(const Scene& s) {
+  if (s.ball.pos.x > -kPenaltyAreaX + 6.0 || !heads_into_our_goal(s.sp, s.ball.pos, s.ball.vel)) return std::nullopt;
+  SmartKickOptions one;
+  one.max_steps = 1;
+  const KickPlan clear = clear_plan(s);
+  if (auto r = smart_kick(s, clear.target, clear.first_speed, one))
+    if (r->steps == 1 && r->final_vel.r() > 1.0 && !heads_into_our_goal(s.sp, s.ball.pos, r->final_vel))
+      return r->first.named("clear_off_the_line");
+  return deflect_kick(s);
+}
+
+}  // namespace
+
 Act BaseBrain::with_ball(const Scene& s) {
+  if (auto a = turn_away_from_goal(s)) {
+    trace_.cycle = s.cycle;
+    trace_.unum = s.self.unum;
+    trace_.role = "holder";
+    trace_.chosen = fallback_candidate(s, *a);
+    return *a;
+  }
   const auto start = std::chrono::steady_clock::now();
   TropismEvaluator tropism(cfg_.search.eval);
   TacticsEvaluator tactics(cfg_.search.eval);
@@ -362,6 +387,7 @@ Act BaseBrain::with_ball_fallback(const Scene& s) {
   if (nearest > 6.0 && s.ball.pos.x > -20.0)
     if (auto h = hold_ball(s)) return h->named("hold");
   if (auto k = execute_plan(s, clear_plan(s))) return *k;
+  if (auto k = deflect_kick(s)) return *k;
   return Act::kick(s.sp.maxpower, 0.0).named("kick_forward");
 }
 
@@ -446,6 +472,7 @@ Act BaseBrain::goalie(const Scene& s) {
   if (s.mode.is_play_on() || kicker == Team::Neutral || is_penalty_mode(s.mode)) {
     if (auto c = goalie_catch(s, mem_.last_toucher == Team::Ours && !is_penalty_mode(s.mode))) return *c;
     if (s.kickable() && !(mem_.setplay_kicked && mem_.dashed_since_kick)) {
+      if (auto k = turn_away_from_goal(s)) return *k;
       if (auto p = best_pass(s))
         if (p->target.x > s.ball.pos.x + 5.0)
           if (auto k = execute_plan(s, *p)) return k->named("goalie_pass");

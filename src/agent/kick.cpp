@@ -124,6 +124,39 @@ std::optional<KickResult> smart_kick(const Scene& s, Vec2 target, double speed,
   return best;
 }
 
+bool heads_into_our_goal(const ServerParams& sp, Vec2 pos, Vec2 vel, double margin) {
+  constexpr double kLineX = -52.5;
+  for (int n = 0; n < 80 && vel.r() > 0.05; ++n) {
+    const Vec2 next = pos + vel;
+    if (next.x < kLineX) {
+      const double t = (kLineX - pos.x) / (next.x - pos.x);
+      return std::fabs(pos.y + (next.y - pos.y) * t) < sp.goal_width / 2.0 + margin;
+    }
+    pos = next;
+    vel *= sp.ball_decay;
+  }
+  return false;
+}
+
+std::optional<Act> deflect_kick(const Scene& s) {
+  if (!s.kickable()) return std::nullopt;
+  const double rate = kick_rate(s.self_type, s.sp, s.self.pos, s.self.body, s.ball.pos);
+  if (rate <= 0.0) return std::nullopt;
+  const double accel = std::min(rate * s.sp.maxpower, s.sp.ball_accel_max);
+  double best_dir = 0.0, best_score = -1e9;
+  for (int i = -18; i < 18; ++i) {
+    const double dir = i * 10.0;
+    Vec2 v = s.ball.vel + Vec2::polar(accel, s.self.body + dir);
+    if (v.r() > s.sp.ball_speed_max) v = v.with_length(s.sp.ball_speed_max);
+    const double score = v.x - (heads_into_our_goal(s.sp, s.ball.pos, v) ? 1000.0 : 0.0);
+    if (score > best_score) {
+      best_score = score;
+      best_dir = dir;
+    }
+  }
+  return Act::kick(s.sp.maxpower, best_dir).named("deflect");
+}
+
 std::optional<Act> stop_ball(const Scene& s) {
   if (!s.kickable()) return std::nullopt;
   if (auto k = one_step_kick(s, s.self.pos, s.ball.pos, s.ball.vel, {0.0, 0.0})) return k->named("stop_ball");

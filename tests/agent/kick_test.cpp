@@ -2,6 +2,7 @@
 // around the player, checked by simulating the kicks with the spec's physics.
 #include <gtest/gtest.h>
 
+#include "gliders/agent/decision.h"
 #include "gliders/agent/kick.h"
 #include "skills_test_support.h"
 
@@ -113,6 +114,41 @@ TEST(Kick, HoldBallKeepsBallKickable) {
   ASSERT_TRUE(a.has_value());
   simulate(s, *a);
   EXPECT_TRUE(s.kickable());
+}
+
+}  // namespace
+}  // namespace gliders::agent
+
+namespace gliders::agent {
+namespace {
+
+TEST(Deflect, AShotThroughADefendersFeetIsTurnedAwayNotHelpedIn) {
+  // recorded against helios-base: a shot from 12 m at 2.4 m/s runs past our defender 6 m out;
+  // he kicked it on into our goal. Every kick he can make must leave it out of the goal.
+  for (double body : {-160.0, -90.0, 0.0, 90.0, 170.0}) {
+    Scene s = testing::make_scene({-43.7, -3.9}, body, {-43.6, -3.3}, {-2.39, 0.62});
+    ASSERT_TRUE(s.kickable());
+    ASSERT_TRUE(heads_into_our_goal(s.sp, s.ball.pos, s.ball.vel));
+    BaseBrain b;
+    const Act a = b.decide(s);
+    ASSERT_EQ(a.body, BodyCommand::Kick) << a.label;
+    Scene after = s;
+    testing::simulate(after, a);
+    EXPECT_FALSE(heads_into_our_goal(s.sp, after.ball.pos, after.ball.vel))
+        << "body " << body << " " << a.label << " ball vel " << after.ball.vel.x << "," << after.ball.vel.y;
+  }
+}
+
+TEST(Deflect, TheBestOfOneFullKickMovesTheBallAwayFromOurGoal) {
+  Scene s = testing::make_scene({-45.0, 0.0}, 0.0, {-44.5, 0.1}, {-1.5, 0.0});
+  const auto k = deflect_kick(s);
+  ASSERT_TRUE(k.has_value());
+  Scene after = s;
+  testing::simulate(after, *k);
+  EXPECT_GT(after.ball.vel.x, s.ball.vel.x * s.sp.ball_decay);
+  EXPECT_FALSE(heads_into_our_goal(s.sp, after.ball.pos, after.ball.vel));
+  EXPECT_FALSE(heads_into_our_goal(s.sp, {-30, 0}, {-0.5, 0.0}));  // stops long before the line
+  EXPECT_FALSE(heads_into_our_goal(s.sp, {-45, 0}, {-2.0, 3.0}));  // wide
 }
 
 }  // namespace

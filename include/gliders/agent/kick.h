@@ -43,6 +43,15 @@ struct SmartKickOptions {
 std::optional<KickResult> smart_kick(const Scene& s, Vec2 target, double speed,
                                      const SmartKickOptions& opt = {});
 
+/// The ball's path from `pos` with `vel` crosses our goal line (x = -52.5, team frame) between
+/// the posts widened by `margin` before it stops.
+bool heads_into_our_goal(const ServerParams& sp, Vec2 pos, Vec2 vel, double margin = 1.0);
+
+/// One full-power kick in the direction (of 36 round the body) that leaves the ball moving
+/// furthest away from our goal and not into it. For a ball that no planned kick can turn: a
+/// shot or a deflection running at our goal through a defender's feet.
+std::optional<Act> deflect_kick(const Scene& s);
+
 /// Stop the ball (kill its velocity) if one kick can; otherwise slow it down as much as possible.
 std::optional<Act> stop_ball(const Scene& s);
 
