@@ -103,11 +103,11 @@ Scene rotated_180(const Scene& s) {
 }
 
 // The holder's safety rule near our own goal (BaseBrain::with_ball).
-constexpr double kClearZoneX = -25.0;       ///< ball this deep in our half
+constexpr double kClearZoneX = -17.5;       ///< ball in our third
 constexpr double kClearPressureDist = 5.0;  ///< m: an opponent this close to the ball
 constexpr int kClearMargin = 3;             ///< a keep with less margin (steps) is cleared instead
 constexpr double kKickerSearchDist = 2.5;  ///< m: who kicked is looked for this close to the ball
-constexpr int kClearPassMargin = 2;         ///< a pass with less margin (steps) is cleared instead
+constexpr int kClearPassMargin = 3;         ///< a pass with less margin (steps) is cleared instead
 constexpr double kDribbleContestX = -10.0;  ///< contests_dribble: the ball this deep in our half
 constexpr int kDribbleContestSteps = 4;     ///< ... and we reach it at most this many steps after him
 

@@ -68,7 +68,9 @@ struct ActionCandidate {
 
 struct ActionGenConfig {
   int min_pass_margin = 1;        ///< opponents must lag at least this many steps
-  int min_dribble_margin = 1;
+  /// dribbles keep one step more: against helios-base two in three dribbles in midfield with a
+  /// one-step margin were taken off us
+  int min_dribble_margin = 2;
   /// Passes, dribbles and shots whose target lies beyond this x need one step less margin (a
   /// contested ball in their half); the evaluator decides which of those it accepts
   /// (Evaluator::accepts). A huge value (the default) = never.
