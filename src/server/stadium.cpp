@@ -24,6 +24,7 @@
 #include "gliders/log/rcg_writer.h"
 #include "gliders/server/binary_monitor.h"
 #include "gliders/server/compression.h"
+#include "gliders/server/team_graphic.h"
 #include "gliders/sim/referee.h"
 #include "gliders/sim/sensors.h"
 #include "gliders/sim/simulator.h"
@@ -109,6 +110,7 @@ struct Conn {
   bool done = false;     ///< coach/trainer (done) since the last step
   bool gone = false;
   int comp_level = -1;   ///< `(compression N)`: zlib level of both directions, -1 = plain
+  team_graphic::Store::Sent sent_tiles;  ///< monitors: the team-graphic tiles sent so far
   std::deque<std::string> inbox;  ///< raw datagrams (still compressed if comp_level >= 0)
 };
 
@@ -147,6 +149,7 @@ struct Stadium::Impl {
   std::optional<log::TeamRecord> last_team;
   bool time_over_written = false;
   std::vector<QueuedClang> clang_queue;
+  team_graphic::Store tiles;  ///< the coaches' team graphics (Team::M_graphics)
   std::array<int, 2> freeform_left{};
   int consecutive_missed = 0;
   std::vector<int> awaited_players;
@@ -209,7 +212,7 @@ struct Stadium::Impl {
     else
       send(m, "(msg " + std::to_string(w().time) + " 1 \"" + text + "\")");
   }
-  /// rcssserver 20's JSON monitor protocol ((dispinit version -1), WebSocket only).
+  /// The JSON monitor protocol ((dispinit version -1): rcssserver 19 over UDP, 20 over WebSocket).
   static bool json_monitor(const Conn& c) { return c.kind == ClientKind::Monitor && c.version < 0; }
   void send_player(int index, std::string text) {
     if (index < 0 || index >= sim::kNumPlayers) return;
@@ -380,12 +383,14 @@ struct Stadium::Impl {
       if (json_monitor(c)) {
         if (json.empty()) json = log::monitor_show_json(f, sim::play_mode_name(W.mode), team_record());
         send(m, json);
+        send_due_tiles(conns.at(m));
         continue;
       }
       if (binary_monitor(c)) {
         const int pm = static_cast<int>(W.mode);
         send_binary(m, c.version < 2 ? binary_monitor::show_v1(f, pm, team_record())
                                      : binary_monitor::show_v2(f, pm, team_record()));
+        send_due_tiles(conns.at(m));
         continue;
       }
       const int v = c.version >= 5 ? 6 : c.version >= 4 ? 5 : 4;
@@ -401,6 +406,7 @@ struct Stadium::Impl {
       mid += ")";
       if (at != std::string::npos) show.insert(at, mid);
       send(m, std::move(show));
+      send_due_tiles(conns.at(m));
     }
   }
 
@@ -595,9 +601,10 @@ struct Stadium::Impl {
       send(ep, "(error no_more_monitor)");
       return true;
     }
-    // -1 is JSON, served over WebSocket only (rcssserver 20; 19.0.0 has no JSON monitor).
+    // -1 is JSON: rcssserver 19.0.0 serves it over UDP too (recorded: "A new (json) monitor
+    // connected"), rcssserver 20 over WebSocket.
     const bool ws = websockets.count(ep) != 0;
-    const bool json = version == -1.0 && ws;
+    const bool json = version == -1.0;
     // the binary protocols (1, 2) over UDP only: a WebSocket monitor is a browser (JSON or text)
     const bool binary = !ws && version >= 1.0 && version < 3.0;
     if (!json && !binary && !(version >= 3.0 && version < 6.0)) {  // NaN fails too
@@ -866,30 +873,34 @@ struct Stadium::Impl {
     send(c.ep, "(ok change_player_type " + std::to_string(unum) + " goalie)");
   }
 
-  /// OnlineCoach::team_graphic: `(team_graphic (X Y "W H NCOLORS CPP" COLORS... ROWS...))`,
-  /// before the kick-off only, 8x8 tiles at X < 32, Y < 8 (a bad location is only warned about).
-  void team_graphic(Conn& c, const sexp::View& v) {
-    if (w().mode != PlayMode::BeforeKickOff) return send(c.ep, "(warning only_before_kick_off)");
-    if (v.size() < 2 || !v[1].is_list() || v[1].size() < 2 || !v[1][0].as_int() || !v[1][1].as_int() ||
-        *v[1][0].as_int() < 0 || *v[1][1].as_int() < 0)
-      return send(c.ep, "(error illegal_command_form)");
-    const sexp::View g = v[1];
-    const long long x = *g[0].as_int(), y = *g[1].as_int();
-    if (x >= 32 || y >= 8) send(c.ep, "(warning invalid_tile_location)");
-    // XPMHolder: a header "W H NCOLORS CPP", NCOLORS colour lines, H rows of W*CPP characters.
-    std::vector<std::string_view> lines;
-    for (std::size_t i = 2; i < g.size(); ++i)
-      if (g[i].is_string()) lines.push_back(g[i].text());
-    int width = 0, height = 0, colors = 0, cpp = 0;
-    const bool header = !lines.empty() &&
-                        std::sscanf(std::string(lines[0]).c_str(), "%d %d %d %d", &width, &height, &colors, &cpp) == 4;
-    bool valid = header && width > 0 && height > 0 && colors > 0 && cpp > 0 &&
-                 lines.size() == static_cast<std::size_t>(1 + colors + height);
-    for (std::size_t r = 1 + static_cast<std::size_t>(std::max(colors, 0)); valid && r < lines.size(); ++r)
-      valid = lines[r].size() == static_cast<std::size_t>(width) * static_cast<std::size_t>(cpp);
-    if (!valid) return send(c.ep, "(error invalid_xpm_data)");
-    if (width != 8 || height != 8) return send(c.ep, "(warning invalid_tile_size)");
-    send(c.ep, "(ok team_graphic " + std::to_string(x) + " " + std::to_string(y) + ")");
+  /// OnlineCoach::team_graphic (team_graphic.h): the reply; an accepted tile is kept, written
+  /// to the game log at once and sent to each monitor after its next shows.
+  void team_graphic(Conn& c, std::string_view text) {
+    auto o = team_graphic::handle_command(text, w().mode == PlayMode::BeforeKickOff);
+    if (o.at) {
+      const char side = c.slot == 0 ? 'l' : 'r';
+      std::string logged = team_graphic::board_text(side, *o.at, o.xpm);
+      tiles.add(c.slot, *o.at, std::move(o.xpm));
+      // Logger::writeTeamGraphic -> DispSenderLoggerV4::sendMsg (newlines become spaces).
+      if (rcg.is_open()) {
+        std::replace(logged.begin(), logged.end(), '\n', ' ');
+        rcg.line(log::format_msg(log::MsgRecord{w().time, -1, 1, std::move(logged)}));
+      }
+    }
+    for (auto& r : o.replies) send(c.ep, std::move(r));
+  }
+
+  /// Monitor::sendTeamGraphics: the tiles this monitor has not had yet, within the step's budget.
+  void send_due_tiles(Conn& m) {
+    const int budget = w().mode == PlayMode::BeforeKickOff ? team_graphic::kTilesPerStepBeforeKickOff
+                                                           : team_graphic::kTilesPerStep;
+    for (const auto& [side, at] : tiles.take_due(m.sent_tiles, budget)) {
+      const team_graphic::Xpm* xpm = tiles.find(side, at);
+      if (!xpm) continue;
+      const char name = side == 0 ? 'l' : 'r';
+      if (json_monitor(m)) send(m.ep, team_graphic::json_message(name, at, *xpm));
+      else board_to(m.ep, team_graphic::board_text(name, at, *xpm));
+    }
   }
 
   bool freeform_allowed() const {
@@ -901,6 +912,11 @@ struct Stadium::Impl {
 
   void online_coach_command(Conn& c, std::string_view text) {
     log_recv(c, text);
+    // team_graphic is scanned from the raw text, as the server does (team_graphic.h).
+    char head[128] = {};
+    if (std::sscanf(std::string(text.substr(0, 256)).c_str(), " ( %127[-0-9a-zA-Z.+*/?<>_]", head) == 1 &&
+        std::string_view(head) == "team_graphic")
+      return team_graphic(c, text);
     auto doc = sexp::parse(text);
     if (!doc) return send(c.ep, "(error illegal_command_form)");
     sim::World& W = w();
@@ -942,8 +958,6 @@ struct Stadium::Impl {
         send(c.ep, "(ok say)");
       } else if (h == "say") {
         send(c.ep, "(error could_not_parse_say)");
-      } else if (h == "team_graphic") {
-        team_graphic(c, v);
       } else if (h == "bye") {
         coach_ep[static_cast<std::size_t>(c.slot)].reset();
         cs.connected = false;

@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -408,4 +409,59 @@ TEST(RealServerE2E, BinaryMonitorsGetTheSameRecordsOnBothServers) {
                             std::to_string(key.second) + " #" + std::to_string(i));
     }
   }
+}
+
+// Team graphics: the scene of scripts/record_team_graphics.py (the coach's replies to edge
+// cases, the tiles of text and JSON monitors from the start, of a monitor that joins before the
+// kick-off with 55 tiles waiting (32 a step) and of one that joins after it (8 a step)) on the
+// real server and on ours, and each team's tiles in both game logs: the same, byte for byte.
+TEST(RealServerE2E, TeamGraphicsAreRelayedAndLoggedAlikeOnBothServers) {
+  std::string why;
+  const auto ref = e2e::reference_dir(why);
+  if (!ref) GTEST_SKIP() << why;
+  if (std::system("python3 -c 'import socket' >/dev/null 2>&1") != 0) GTEST_SKIP() << "python3 is absent";
+  TempDir tmp("team-graphics");
+  const auto view = e2e::reference_view(*ref, tmp.path / "ref", why);
+  ASSERT_TRUE(view) << why;
+  std::vector<std::string> recordings, logged;
+  for (bool real : {true, false}) {
+    const std::string name = real ? "real" : "ours";
+    const fs::path logs = tmp.path / (name + "-logs");
+    fs::create_directories(logs);
+    const int port = e2e::free_ports(27000 + static_cast<int>(getpid() % 500) * 6, 3, false);
+    ASSERT_GT(port, 0);
+    std::vector<std::string> server = real ? std::vector<std::string>{"/bin/sh", (*view / "rcssserver").string()}
+                                           : std::vector<std::string>{GLIDERS_BIN, "server", "--quiet"};
+    for (const auto& o : {"server::port=" + std::to_string(port), "server::coach_port=" + std::to_string(port + 1),
+                          "server::olcoach_port=" + std::to_string(port + 2), "server::game_log_dir=" + logs.string(),
+                          std::string("server::text_logging=false")})
+      server.push_back(o);
+    e2e::Session srv(e2e::start(server, tmp.path / (name + ".out"), true));
+    ASSERT_TRUE(e2e::wait_udp_bound(port + 2, std::chrono::seconds(15)));
+    const fs::path out = tmp.path / (name + ".json");
+    const pid_t rec = e2e::start({"python3", GLIDERS_SOURCE_DIR "/scripts/record_team_graphics.py",
+                                  std::to_string(port), out.string()},
+                                 tmp.path / "record.out");
+    const int st = e2e::wait_bounded(rec, std::chrono::seconds(60));
+    ASSERT_TRUE(WIFEXITED(st) && WEXITSTATUS(st) == 0) << e2e::read_text(tmp.path / "record.out");
+    recordings.push_back(e2e::read_text(out));
+    ::kill(-srv.pid, SIGINT);  // both servers close and rename their logs on SIGINT
+    e2e::wait_bounded(srv.pid, std::chrono::seconds(20));
+    srv.pid = -1;
+    const fs::path rcg = e2e::only_file(logs, ".rcg");
+    ASSERT_FALSE(rcg.empty()) << name << ": no single game log in " << logs;
+    // Per team in the order accepted: how the two coaches' datagrams interleave depends on when
+    // each server reads which socket.
+    std::ifstream in(rcg);
+    std::string left, right;
+    for (std::string line; std::getline(in, line);) {
+      if (line.find("\"(team_graphic_l ") != std::string::npos) left += line + '\n';
+      if (line.find("\"(team_graphic_r ") != std::string::npos) right += line + '\n';
+    }
+    logged.push_back(left + right);
+  }
+  EXPECT_NE(recordings[0].find("(ok team_graphic 3 4)"), std::string::npos) << recordings[0];
+  EXPECT_EQ(recordings[1], recordings[0]) << "our server differs from the real one (" << tmp.path << ")";
+  EXPECT_GT(logged[0].size(), 1000u);
+  EXPECT_EQ(logged[1], logged[0]) << "the tiles in our game log differ from the real server's";
 }

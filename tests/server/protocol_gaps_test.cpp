@@ -190,10 +190,15 @@ TEST(Datagrams, MissingNulIsWarnedAboutOnTheNetwork) {
 
 TEST(Monitor, InitVersions) {
   Stadium st(quiet());
-  // -1 (JSON) is served over WebSocket only; other versions are unknown to rcssserver too.
-  // Both get the server's answer to a version without a serializer.
-  for (const char* init : {"(dispinit version 6)", "(dispinit version 0.5)", "(dispinit version -1)"})
+  // Versions unknown to rcssserver get its answer to a version without a serializer.
+  for (const char* init : {"(dispinit version 6)", "(dispinit version 0.5)"})
     EXPECT_EQ(connect(st, 3, init), std::vector<std::string>{"(error illegal_client_version)"}) << init;
+  // -1 is JSON, over UDP too (rcssserver 19.0.0 accepts it there: "A new (json) monitor
+  // connected"): the parameters come as JSON objects.
+  const auto json = connect(st, 6, "(dispinit version -1)");
+  ASSERT_EQ(json.size(), 20u);
+  EXPECT_TRUE(starts(json[0], "{\"server_param\":{")) << json[0];
+  EXPECT_TRUE(starts(json[2], "{\"player_type\":{")) << json[2];
   // Binary protocol 1 gets shows only (none before the next step); 2 first its parameter
   // records: dispinfo_t2 PARAM_MODE, PPARAM_MODE, one PT_MODE per type (binary_monitor.h).
   for (const char* init : {"(dispinit)", "(dispinit version 1)"}) EXPECT_TRUE(connect(st, 4, init).empty()) << init;
