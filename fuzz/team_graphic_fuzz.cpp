@@ -4,6 +4,7 @@
 // many lines; a rejected one has no location and a reply that is an error or a warning.
 // The parser is compiled in here: gliders_server (asio, the UDP runners) is not among the
 // instrumented fuzz libraries, and this file needs nothing else of it.
+#include <algorithm>
 #include <cstddef>
 #include <cstdint>
 #include <nlohmann/json.hpp>
@@ -23,7 +24,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     return 0;
   }
   const tg::Xpm& x = o.xpm;
-  if (x.width != 8 || x.height != 8 || x.lines.size() != static_cast<std::size_t>(1 + x.colors + 8)) __builtin_trap();
+  // "8 8 -2 1" is an XPM without colour lines to rcssserver too.
+  if (x.width != 8 || x.height != 8 || x.lines.size() != static_cast<std::size_t>(1 + std::max(x.colors, 0) + 8)) __builtin_trap();
   const auto again = tg::parse_xpm(tg::board_text('l', *o.at, x));
   if (!again || again->lines != x.lines) __builtin_trap();
   const auto j = nlohmann::json::parse(tg::json_message('r', *o.at, x), nullptr, false);
