@@ -28,6 +28,7 @@ struct ServerArgs {
   std::string date;
   bool quiet = false;
   bool ws_stamp = false;
+  int ws_batch_ms = 20;
   std::string cycle_timing;
 };
 
@@ -115,6 +116,10 @@ Run add_server(CLI::App& app) {
   sub->add_flag("--quiet", args->quiet, "no progress output");
   sub->add_flag("--ws-stamp", args->ws_stamp,
                 "benchmarks: every JSON show on the WebSocket port carries \"sent_at\" (Unix ms) for latency figures");
+  sub->add_option("--ws-batch-ms", args->ws_batch_ms,
+                  "the batched WebSocket framing (gliders.batch.v1): one write per watcher at most this often")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000));
   sub->add_option("--cycle-timing", args->cycle_timing,
                   "real time: write the cycle starts and their jitter (JSON) to this file at the end");
   sub->add_option("options", args->options, "server::NAME=VALUE / player::NAME=VALUE options");
@@ -122,6 +127,7 @@ Run add_server(CLI::App& app) {
     server::UdpServerConfig cfg;
     cfg.address = args->address;
     cfg.ws_stamp_shows = args->ws_stamp;
+    cfg.ws_batch_interval_ms = args->ws_batch_ms;
     if (auto ws = take_ws_options(args->options, cfg); !ws) {
       fmt::print(stderr, "gliders server: {}\n", ws.error().to_string());
       return 2;

@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <set>
 #include <thread>
 #include <vector>
 
@@ -56,9 +57,11 @@ struct UdpServer::Impl {
     return id;
   }
 
-  /// Reads every pending datagram of every socket into the Stadium. Returns the count.
-  int drain() {
+  /// Reads every pending datagram of every socket into the Stadium (or, with `only_ready`, of
+  /// the sockets the last wait_readable() found readable). Returns the count.
+  int drain(bool only_ready = false) {
     int n = 0;
+    const auto wanted = [&](udp::socket& s) { return !only_ready || ready.count(s.native_handle()) != 0; };
     auto read = [&](udp::socket& s, ServerPort port, bool own_socket, Endpoint owner) {
       for (;;) {
         udp::endpoint from;
@@ -71,11 +74,12 @@ struct UdpServer::Impl {
         ++n;
       }
     };
-    read(player, ServerPort::Player, false, 0);
-    read(olcoach, ServerPort::OnlineCoach, false, 0);
-    read(trainer, ServerPort::Trainer, false, 0);
-    if (ws) n += drain_websocket();
+    if (wanted(player)) read(player, ServerPort::Player, false, 0);
+    if (wanted(olcoach)) read(olcoach, ServerPort::OnlineCoach, false, 0);
+    if (wanted(trainer)) read(trainer, ServerPort::Trainer, false, 0);
+    if (ws && (!only_ready || ready.count(ws->wake_fd()))) n += drain_websocket();
     for (auto& [id, s] : own) {
+      if (!wanted(*s)) continue;
       const ClientKind k = st->kind_of(id);
       read(*s, k == ClientKind::OnlineCoach ? ServerPort::OnlineCoach
                 : k == ClientKind::Trainer  ? ServerPort::Trainer
@@ -150,14 +154,19 @@ struct UdpServer::Impl {
     }
   }
 
-  /// Waits up to `ms` for any socket to become readable.
+  /// Waits up to `ms` for any socket to become readable; the readable ones go to `ready`.
   void wait_readable(int ms) {
-    std::vector<pollfd> fds;
+    fds.clear();
     for (udp::socket* s : {&player, &olcoach, &trainer}) fds.push_back({s->native_handle(), POLLIN, 0});
     for (auto& [id, s] : own) fds.push_back({s->native_handle(), POLLIN, 0});
     if (ws) fds.push_back({ws->wake_fd(), POLLIN, 0});
-    ::poll(fds.data(), fds.size(), ms);
+    ready.clear();
+    if (::poll(fds.data(), fds.size(), ms) <= 0) return;
+    for (const pollfd& p : fds)
+      if (p.revents) ready.insert(p.fd);
   }
+  std::vector<pollfd> fds;
+  std::set<int> ready;
 };
 
 UdpServer::UdpServer(UdpServerConfig config) : impl_(std::make_unique<Impl>(std::move(config))) {}
@@ -182,6 +191,7 @@ Result<void> UdpServer::bind() {
     wo.port = *I.cfg.ws_port;
     wo.allowed_origins = I.cfg.ws_allowed_origins;
     wo.stamp_shows = I.cfg.ws_stamp_shows;
+    wo.batch_interval_ms = I.cfg.ws_batch_interval_ms;
     // Endpoints apart from the UDP ones, which count up from 1.
     I.ws = std::make_unique<WsGateway>(std::move(wo), Endpoint{1} << 62);
     auto port = I.ws->start();
@@ -236,8 +246,8 @@ Result<LogPaths> UdpServer::run() {
     if (st.world().time <= 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
     const auto start = Clock::now();
     bool timed_out = false;
+    I.drain();
     for (;;) {
-      I.drain();
       st.receive_phase();
       I.flush();
       if (st.barrier_met()) break;
@@ -246,7 +256,14 @@ Result<LogPaths> UdpServer::run() {
         break;
       }
       if (stop_.load()) break;
-      I.wait_readable(1);
+      // Until a datagram (or a WebSocket event) comes, not every millisecond: the think phase has
+      // nothing else to do, and a wake-up reads only the sockets that have something. (Polling
+      // every 1 ms made the server's CPU per cycle grow with the wall time of the cycle, so
+      // that anything slowing the match, such as watchers, also cost the server.) 20 ms at most,
+      // for request_stop().
+      const auto waited = std::chrono::duration_cast<std::chrono::milliseconds>(Clock::now() - start).count();
+      I.wait_readable(static_cast<int>(std::clamp<std::int64_t>(I.cfg.think_timeout_ms - waited + 1, 1, 20)));
+      I.drain(true);
     }
     if (timed_out && st.world().time > 0 && I.cfg.print_progress)
       std::fprintf(stderr, "Someone missed a cycle at %d\n", st.world().time);

@@ -25,6 +25,7 @@ struct UdpServerConfig {
   std::optional<int> ws_port;
   std::vector<std::string> ws_allowed_origins;  ///< empty = any (see WsGatewayOptions)
   bool ws_stamp_shows = false;  ///< benchmarks: "sent_at" in every JSON show (WsGatewayOptions)
+  int ws_batch_interval_ms = 20;  ///< the batched framing's pacing (WsGatewayOptions::batch_interval_ms)
 };
 
 /// server::ws_allowed_origins: "a, b,c" → {"a", "b", "c"} (blanks and tabs around each item

@@ -5,6 +5,8 @@
 // what the server does. Checked: the page's cycle advances; the drawn ball is where the
 // server's show of that cycle puts it; a drop ball sent from the page's referee panel makes
 // the server call drop_ball (its board message, server::send_comms) and put the ball there.
+// On our server an online coach (here in node) sends a team-graphic tile before the kick-off:
+// the live page draws it, and so does the replay of the server's game log.
 //   1. `gliders server server::ws_port=W`, the page on ?live=127.0.0.1:W (WebSocket, JSON);
 //   2. the real rcssserver 19 (../shared/reference), `gliders view --live`, the page on ?live=
 //      (server-sent events); skipped, with a message, where ../shared/reference is absent.
@@ -122,7 +124,26 @@ function expectedScreen(ball, cssW, cssH) {
   return { x: cssW / 2 + ball.x * s, y: cssH / 2 + ball.y * s };
 }
 
-async function startTeams(port, debugDir = '') {
+/// An online coach of `team` over UDP that sends one 8x8 team-graphic tile at (0, 0); resolves
+/// with the server's reply to it.
+function sendTeamGraphic(olcoachPort, team) {
+  return new Promise((res, rej) => {
+    const sock = dgram.createSocket('udp4');
+    const timer = setTimeout(() => { sock.close(); rej(new Error('no reply to the team_graphic in 10 s')); }, 10000);
+    const rows = Array.from({ length: 8 }, (_, y) => `"${'ab'.repeat(4).slice(y % 2)}${y % 2 ? 'a' : ''}"`).join(' ');
+    const tile = `(team_graphic (0 0 "8 8 2 1" "a c #ffd700" "b c #1e90ff" ${rows}))`;
+    const init = () => sock.send(Buffer.from(`(init ${team} (version 19))\0`), olcoachPort, '127.0.0.1');
+    sock.on('message', (buf, from) => {
+      const t = buf.toString('latin1').replace(/\0+$/, '');
+      if (t.startsWith('(init ')) sock.send(Buffer.from(`${tile}\0`), from.port, '127.0.0.1');
+      else if (t === '(error no_such_team)') setTimeout(init, 300); // its players are still connecting
+      else if (/team_graphic|error|warning/.test(t)) { clearTimeout(timer); sock.close(); res(t); }
+    });
+    sock.bind(0, '127.0.0.1', init);
+  });
+}
+
+async function startTeams(port, debugDir = '', afterFirstTeam = async () => {}) {
   for (const team of ['LiveL', 'LiveR']) {
     // start.sh backgrounds 11 players and returns; they stay in its process group. With a debug
     // directory, the right team's last three players write their decision streams there.
@@ -133,11 +154,13 @@ async function startTeams(port, debugDir = '') {
       await start(BIN, ['player', '--team', team, '--host', '127.0.0.1', '--port', String(port), '--debug', debugDir], null);
       await sleep(100);
     }
+    // Before the other team connects the game cannot kick off (team graphics: before_kick_off only).
+    if (team === 'LiveL') await afterFirstTeam();
   }
 }
 
 /// The checks on one live page against the UDP monitor's view of the same server.
-async function checkLivePage(page, url, mon, label, withDecisions = false) {
+async function checkLivePage(page, url, mon, label, withDecisions = false, tiles = '') {
   await page.goto(url);
   await waitFor(`${label}: the page live`, () => page.evaluate(() => document.body.dataset.live === 'open'), 20000);
   await waitFor(`${label}: the kick-off`, () => page.evaluate(() => Number(document.getElementById('field').dataset.cycle) > 5), 60000);
@@ -145,6 +168,17 @@ async function checkLivePage(page, url, mon, label, withDecisions = false) {
   await sleep(1500);
   const c2 = await page.evaluate(() => Number(document.getElementById('field').dataset.cycle));
   check(`${label}: the cycle advances`, c2 > c1, `${c1} then ${c2}`);
+  if (tiles) {
+    // The coach's tile, drawn (app.js: data-team-graphics = tiles drawn left,right).
+    let drawn = '';
+    try {
+      drawn = await waitFor(`${label}: the team graphic`, async () => {
+        const d = await page.evaluate(() => document.getElementById('field').dataset.teamGraphics);
+        return d === tiles && d;
+      }, 15000);
+    } catch { drawn = await page.evaluate(() => document.getElementById('field').dataset.teamGraphics); }
+    check(`${label}: the live page draws the coach's team graphic`, drawn === tiles, `drawn ${drawn}, want ${tiles}`);
+  }
   if (withDecisions) {
     // Our players' decision streams (gliders view --live-debug): the overlay draws them live.
     let seen = { arrows: 0, cycle: 0, text: '' };
@@ -248,14 +282,34 @@ async function main() {
         '--live-debug', debugDir], /http:\/\/127\.0\.0\.1:(\d+)\//);
       const viewBase = `http://127.0.0.1:${view.match[1]}/`;
       const [port, coach, olcoach, ws] = [await freeUdpPort(), await freeUdpPort(), await freeUdpPort(), await freeTcpPort()];
-      await start(BIN, ['server', '--seed', '3', 'server::synch_mode=true', 'server::auto_mode=true', 'server::half_time=300',
+      const server = await start(BIN, ['server', '--seed', '3', 'server::synch_mode=true', 'server::auto_mode=true', 'server::half_time=300',
         'server::send_comms=true', 'server::nr_extra_halfs=0', 'server::penalty_shoot_outs=false', `server::port=${port}`,
         `server::coach_port=${coach}`, `server::olcoach_port=${olcoach}`, `server::ws_port=${ws}`,
         `server::game_log_dir=${work}`, `server::text_log_dir=${work}`], /WebSocket monitors at ws:\/\//);
       const mon = udpMonitor(port);
-      await startTeams(port, debugDir);
-      await checkLivePage(page, `${viewBase}?live=127.0.0.1:${ws}`, mon, 'gliders server (WebSocket)', true);
+      let tileReply = '';
+      await startTeams(port, debugDir, async () => { tileReply = await sendTeamGraphic(olcoach, 'LiveL'); });
+      check('gliders server: the coach\'s team_graphic is accepted', tileReply === '(ok team_graphic 0 0)', tileReply);
+      await checkLivePage(page, `${viewBase}?live=127.0.0.1:${ws}`, mon, 'gliders server (WebSocket)', true, '1,0');
+      check('gliders server: the UDP monitor got the tile as a board message',
+        mon.msgs.some((m) => m.text.startsWith('(team_graphic_l (0 0 "8 8 2 1" "a c #ffd700"')));
       mon.close();
+      process.kill(-server.proc.pid, 'SIGTERM'); // it closes and renames its game log
+      let log = '';
+      try {
+        log = await waitFor('the server\'s game log', () => readdirSync(work).find((f) => /^\d{14}-LiveL.*\.rcg$/.test(f)), 10000);
+      } catch { /* reported below */ }
+      check('gliders server: its game log is there', !!log, readdirSync(work).join(' '));
+      // The game log as a replay: the tile is in it.
+      await page.goto(`${viewBase}?replay=${encodeURIComponent(log)}`);
+      let replayed = '';
+      try {
+        replayed = await waitFor('the replay of our server\'s log draws the team graphic', async () => {
+          const d = await page.evaluate(() => document.getElementById('field').dataset.teamGraphics);
+          return d === '1,0' && d;
+        }, 30000);
+      } catch { replayed = await page.evaluate(() => document.getElementById('field').dataset.teamGraphics); }
+      check('gliders server: the replay of its game log draws the team graphic', replayed === '1,0', `drawn ${replayed}`);
       killAll();
       await sleep(500);
     }
