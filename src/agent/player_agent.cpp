@@ -276,6 +276,16 @@ void PlayerAgent::decide(std::vector<std::string>& out, bool with_done) {
   std::string text = cmds.render();
   if (with_done) text += "(done)";
   if (!text.empty()) out.push_back(std::move(text));
+  // Real time: a copy of the commands the server executes once per cycle, against a lost
+  // datagram (in synch mode nothing is lost, and the game plays exactly as before).
+  if (!synch_ && !with_done && cfg_.rt_repeat > 0 && cycle_due_ms_ >= 0 && now_ms_ - cycle_due_ms_ <= cfg_.rt_repeat_within_ms) {
+    const std::string copy = cmds.render_repeatable();
+    if (!copy.empty())
+      for (int i = 0; i < cfg_.rt_repeat; ++i) {
+        out.push_back(copy);
+        ++faults_.repeated;
+      }
+  }
 }
 
 }  // namespace gliders::agent

@@ -99,4 +99,11 @@ std::string CommandSet::render() const {
   return s;
 }
 
+std::string CommandSet::render_repeatable() const {
+  CommandSet c = *this;
+  c.say_.clear();
+  c.focus_.reset();
+  return c.render();
+}
+
 }  // namespace gliders::agent

@@ -32,6 +32,7 @@ struct PlayerArgs {
   bool debug_think_time = false;
   double server_timeout = 5.0;
   int rt_deadline_ms = agent::PlayerConfig{}.rt_deadline_ms;
+  int rt_repeat = agent::PlayerConfig{}.rt_repeat;
 };
 }  // namespace
 
@@ -55,6 +56,10 @@ Run add_player(CLI::App& app) {
   sub->add_option("--rt-deadline", a->rt_deadline_ms,
                   "real time: act at the latest this many ms after the cycle's sense_body when its see is late")
       ->capture_default_str()->check(CLI::Range(1, 90));
+  sub->add_option("--rt-repeat", a->rt_repeat,
+                  "real time: send the once-per-cycle commands (body, turn_neck, view) this many more times against "
+                  "lost datagrams (0: off)")
+      ->capture_default_str()->check(CLI::Range(0, 3));
   return [a]() -> int {
     agent::PlayerConfig cfg;
     cfg.team = a->team;
@@ -62,6 +67,7 @@ Run add_player(CLI::App& app) {
     cfg.version = a->version;
     cfg.reconnect_unum = a->reconnect;
     cfg.rt_deadline_ms = a->rt_deadline_ms;
+    cfg.rt_repeat = a->rt_repeat;
     if (!a->debug_dir.empty())
       cfg.on_trace = agent::make_debug_file_sink(a->debug_dir, {.think_time = a->debug_think_time});
     agent::PlayerAgent player(cfg, agent::make_base_brain(*agent::team_config(a->policy)));
@@ -82,11 +88,11 @@ Run add_player(CLI::App& app) {
     const auto& sent = player.world().sent_commands();
     fmt::print(stderr,
                "gliders player {} {}: {} thinks, mean think {:.3f} ms, {} errors, {} warnings; {} cycles predicted, {} "
-               "started from a see, {} late sense_body; lost or late commands: {} kick, {} dash, {} turn, {} say (of {}, {}, "
+               "started from a see, {} late sense_body, {} repeated; lost or late commands: {} kick, {} dash, {} turn, {} say (of {}, {}, "
                "{}, {} sent)\n",
                a->team, player.world().self().unum, s.thinks,
                s.thinks ? static_cast<double>(s.think_ns_total) / static_cast<double>(s.thinks) / 1e6 : 0.0, s.errors,
-               s.warnings, f.predicted_cycles, f.see_started, f.late_sense_body, lost.kick, lost.dash, lost.turn, lost.say,
+               s.warnings, f.predicted_cycles, f.see_started, f.late_sense_body, f.repeated, lost.kick, lost.dash, lost.turn, lost.say,
                sent.kick, sent.dash, sent.turn, sent.say);
     for (const auto& e : s.first_errors) fmt::print(stderr, "  {}\n", e);
     if (player.init_reply_lost())

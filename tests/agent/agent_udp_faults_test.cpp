@@ -191,6 +191,77 @@ TEST(PlayerFaults, CountsTurnsThatTheServerDidNotExecuteAndDoesNotApplyThem) {
   EXPECT_NEAR(p.agent.world().self().body, body + 20.0, 1e-9);
 }
 
+namespace {
+/// Dashes, turns the neck, narrows the view, shifts the focus and says something, every cycle.
+class BusyBrain : public Brain {
+ public:
+  void think(const WorldModel&, CommandSet& out) override {
+    out.dash(80, 30);
+    out.turn_neck(15);
+    out.change_view(ViewWidth::Narrow);
+    out.change_focus(1, 5);
+    out.say("hi");
+  }
+};
+}  // namespace
+
+// A lost datagram loses its cycle's body command: the once-per-cycle commands go again in a
+// datagram of their own (the server ignores the copy when the first arrived). Not the say
+// (heard twice) nor change_focus (relative); not a command sent late in its cycle (its copy
+// could be executed in the next one); never in synch mode.
+TEST(PlayerFaults, RepeatsTheOncePerCycleCommandsInADatagramOfTheirOwn) {
+  const std::string full = "(dash 80 30)(turn_neck 15)(change_view narrow)(change_focus 1 5)(say \"hi\")";
+  const std::string copy = "(dash 80 30)(turn_neck 15)(change_view narrow)";
+  for (int repeat : {0, 1, 2}) {
+    SCOPED_TRACE(repeat);
+    PlayerConfig cfg;
+    cfg.default_say = false;
+    cfg.rt_repeat = repeat;
+    PlayerAgent agent(cfg, std::make_unique<BusyBrain>());
+    std::vector<std::string> out;
+    agent.on_datagram("(init l 5 play_on)", out);
+    agent.on_tick(1000, out);
+    agent.on_datagram(sense(1), out);
+    agent.on_tick(1010, out);
+    out.clear();
+    agent.on_datagram("(see 1 ((f c) 10 0) ((l r) 40 10))", out);  // decided 10 ms after the sense_body
+    ASSERT_EQ(out.size(), 1u + static_cast<std::size_t>(repeat));
+    EXPECT_EQ(out[0], full);
+    for (int i = 1; i <= repeat; ++i) EXPECT_EQ(out[static_cast<std::size_t>(i)], copy);
+    EXPECT_EQ(agent.faults().repeated, repeat);
+    // Cycle 2 (no see due with a normal view): decided at its sense_body, repeated.
+    agent.on_tick(1100, out);
+    out.clear();
+    agent.on_datagram(sense(2), out);
+    EXPECT_EQ(out.size(), 1u + static_cast<std::size_t>(repeat));
+    // Cycle 3 decided at its deadline (its see did not come), 41 ms after its sense_body: no copy.
+    agent.on_tick(1200, out);
+    agent.on_datagram(sense(3), out);
+    out.clear();
+    agent.on_tick(1241, out);
+    ASSERT_EQ(out.size(), 1u);
+    EXPECT_EQ(out[0], full);
+    // Nor in a predicted cycle (acted on rt_late_ms after it was due).
+    out.clear();
+    agent.on_tick(1346, out);
+    ASSERT_TRUE(agent.world().predicted_cycle());
+    EXPECT_EQ(out.size(), 1u);
+    EXPECT_EQ(agent.faults().repeated, 2 * repeat);
+  }
+  // Synch mode: one datagram with (done).
+  PlayerConfig cfg;
+  cfg.default_say = false;
+  PlayerAgent agent(cfg, std::make_unique<BusyBrain>());
+  std::vector<std::string> out;
+  agent.on_datagram("(init l 5 play_on)", out);
+  agent.on_datagram(sense(1), out);
+  out.clear();
+  agent.on_datagram("(think)", out);
+  ASSERT_EQ(out.size(), 1u);
+  EXPECT_EQ(out[0], full + "(done)");
+  EXPECT_EQ(agent.faults().repeated, 0);
+}
+
 TEST(PlayerFaults, ALostKickKeepsTheBallEstimate) {
   WorldModel wm;
   wm.set_identity(Side::Left, 5, false, "T");

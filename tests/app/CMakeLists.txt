@@ -68,3 +68,7 @@ target_compile_definitions(app_netem_e2e_test PRIVATE GLIDERS_BIN="$<TARGET_FILE
 add_dependencies(app_netem_e2e_test gliders)
 # Real time: alone on the machine, so that other tests' load does not slow its games.
 gtest_discover_tests(app_netem_e2e_test PROPERTIES LABELS e2e TIMEOUT 240 RUN_SERIAL TRUE DISCOVERY_TIMEOUT 60)
+# The statistics of its several-game kick measurement (paired_ratio.h).
+add_executable(app_paired_ratio_test paired_ratio_test.cpp)
+target_link_libraries(app_paired_ratio_test PRIVATE gliders_core GTest::gtest_main gliders_warnings)
+gtest_discover_tests(app_paired_ratio_test PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)

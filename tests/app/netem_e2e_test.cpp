@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "e2e_support.h"
+#include "paired_ratio.h"
 #include "reference_support.h"
 #include "gliders/log/rcg.h"
 
@@ -48,10 +49,32 @@ std::vector<std::string> server_args(int port, const fs::path& logs, int half_ti
           "server::game_log_dated=false", "server::text_log_dated=false", "server::text_logging=false"};
 }
 
-std::vector<std::string> netem_args(int listen, int server_port, double loss, const fs::path& dir, int seed = 11) {
+/// Seconds a game of `half_time` (s of 100 ms cycles per half) may take: 150 for the tests' 30.
+int game_limit_s(int half_time) { return std::max(150, 5 * half_time); }
+
+std::vector<std::string> netem_args(int listen, int server_port, double loss, const fs::path& dir, int seed = 11,
+                                    int half_time = 30) {
   return {GLIDERS_BIN, "netem", "--listen", std::to_string(listen), "--server-port", std::to_string(server_port),
           "--loss", std::to_string(loss), "--delay", "20", "--jitter", "10", "--seed", std::to_string(seed),
-          "--spare-first", "3", "--duration", "150", "--stats", (dir / "netem.json").string()};
+          "--spare-first", "3", "--duration", std::to_string(game_limit_s(half_time)), "--stats", (dir / "netem.json").string()};
+}
+
+/// Words of the environment variable `name`, split at spaces (none when unset).
+std::vector<std::string> env_words(const char* name) {
+  std::vector<std::string> out;
+  const char* v = std::getenv(name);
+  if (!v) return out;
+  std::string w;
+  for (const char* c = v;; ++c) {
+    if (*c == ' ' || *c == 0) {
+      if (!w.empty()) out.push_back(w);
+      w.clear();
+      if (*c == 0) break;
+    } else {
+      w.push_back(*c);
+    }
+  }
+  return out;
 }
 
 /// A client process and when it ended.
@@ -62,14 +85,21 @@ struct Client {
   double ended_s = -1;  ///< seconds since the test's clock start
 };
 
-/// One team: the goalie first (so it gets number 1), the field players, then the coach.
-void start_team(std::vector<Client>& out, const std::string& team, int port, const fs::path& log) {
+/// One team: the goalie first (so it gets number 1), the field players, then the coach. `extra`:
+/// more options for every player (measurements: e.g. GLIDERS_NETEM_LOSSY_ARGS="--rt-repeat 0").
+void start_team(std::vector<Client>& out, const std::string& team, int port, const fs::path& log,
+                const std::vector<std::string>& extra = {}) {
   const std::string p = std::to_string(port);
-  out.push_back({team + " goalie", e2e::start({GLIDERS_BIN, "player", "--team", team, "--port", p, "--policy", "gliders", "--goalie"}, log)});
+  const auto player = [&](bool goalie) {
+    std::vector<std::string> argv = {GLIDERS_BIN, "player", "--team", team, "--port", p, "--policy", "gliders"};
+    if (goalie) argv.emplace_back("--goalie");
+    argv.insert(argv.end(), extra.begin(), extra.end());
+    return argv;
+  };
+  out.push_back({team + " goalie", e2e::start(player(true), log)});
   std::this_thread::sleep_for(std::chrono::milliseconds(300));
   for (int i = 2; i <= 11; ++i) {
-    out.push_back({team + " player " + std::to_string(i),
-                   e2e::start({GLIDERS_BIN, "player", "--team", team, "--port", p, "--policy", "gliders"}, log)});
+    out.push_back({team + " player " + std::to_string(i), e2e::start(player(false), log)});
     std::this_thread::sleep_for(std::chrono::milliseconds(30));
   }
   out.push_back({team + " coach", e2e::start({GLIDERS_BIN, "coach", "--team", team, "--port", std::to_string(port + 2)}, log)});
@@ -148,14 +178,14 @@ struct Game {
   void start(int half_time) {
     fs::create_directories(tmp.path / "logs");
     server = e2e::start(server_args(server_port, tmp.path / "logs", half_time, server_seed), tmp.path / "server.out");
-    netem = e2e::start(netem_args(proxy_port, server_port, loss, tmp.path, netem_seed), tmp.path / "netem.out");
+    netem = e2e::start(netem_args(proxy_port, server_port, loss, tmp.path, netem_seed, half_time), tmp.path / "netem.out");
     std::this_thread::sleep_for(std::chrono::milliseconds(300));
     if (helios)
       helios_sid = e2e::start({"/bin/sh", kHeliosStart.string(), "-h", "127.0.0.1", "-p", std::to_string(proxy_port), "-t",
                                "LOSSY", "-P", std::to_string(proxy_port + 2)},
                               tmp.path / "lossy.out", true);
     else
-      start_team(clients, "LOSSY", proxy_port, tmp.path / "lossy.out");
+      start_team(clients, "LOSSY", proxy_port, tmp.path / "lossy.out", env_words("GLIDERS_NETEM_LOSSY_ARGS"));
     std::this_thread::sleep_for(std::chrono::milliseconds(helios ? 2500 : 0));
     start_team(clients, "DIRECT", server_port, tmp.path / "direct.out");
   }
@@ -177,7 +207,7 @@ struct Game {
 /// Games at once, one per (loss, round), waited for (bounded); clients reaped as they end. A
 /// round's seeds (server and proxy) differ from another round's.
 std::vector<std::unique_ptr<Game>> play_games(bool helios, Clock::time_point t0,
-                                              const std::vector<std::pair<double, int>>& conditions) {
+                                              const std::vector<std::pair<double, int>>& conditions, int half_time = 30) {
   const int base = (helios ? 29000 : 26000) + static_cast<int>(getpid() % 200) * 4;
   std::vector<std::unique_ptr<Game>> games;
   for (const auto& [p, round] : conditions) {
@@ -185,9 +215,9 @@ std::vector<std::unique_ptr<Game>> play_games(bool helios, Clock::time_point t0,
     EXPECT_GT(games.back()->server_port, 0);
     EXPECT_GT(games.back()->proxy_port, 0);
   }
-  for (auto& g : games) g->start(30);
+  for (auto& g : games) g->start(half_time);
   // 600 cycles of 100 ms each, plus the connection and kick-off waits: well within 150 s.
-  const auto limit = t0 + std::chrono::seconds(150);
+  const auto limit = t0 + std::chrono::seconds(game_limit_s(half_time));
   for (;;) {
     bool running = false;
     for (auto& g : games) {
@@ -284,13 +314,19 @@ TEST(NetemGames, HeliosBaseUnderTheSameHarness) {
 
 // A measurement for docs/benchmarks.md, not part of CI (GLIDERS_NETEM_ROUNDS=N): N rounds, each
 // a game at p = 0 and one at p = 0.2 (20 +- 10 ms), every round with its own server and proxy
-// seeds; GLIDERS_NETEM_AT_ONCE games run at once (default 2: one round); GLIDERS_NETEM_HELIOS=1
-// puts helios-base in LOSSY's place. Prints each game and the ratio of the kicks at 0.2 to 0.
+// seeds; GLIDERS_NETEM_AT_ONCE games run at once (default 2: one round; a round's two games are
+// in the same batch, under the same machine load); GLIDERS_NETEM_HALF_TIME=S plays halves of S
+// seconds (default 30: the 600 cycles of the tests; longer games spread less);
+// GLIDERS_NETEM_LOSSY_ARGS adds options to LOSSY's players (e.g. "--rt-repeat 0");
+// GLIDERS_NETEM_HELIOS=1 puts helios-base in LOSSY's place. Prints each game, the pooled ratio of
+// the kicks at 0.2 to those at 0 with its bootstrap and delta-method 95% intervals, and the mean
+// of the per-round ratios (paired_ratio.h).
 TEST(NetemGames, KickRatioOverSeveralGames) {
   const char* rounds_env = std::getenv("GLIDERS_NETEM_ROUNDS");
   if (!rounds_env) GTEST_SKIP() << "a measurement: set GLIDERS_NETEM_ROUNDS=N to run it";
   const int rounds = std::max(1, std::atoi(rounds_env));
   const int at_once = std::getenv("GLIDERS_NETEM_AT_ONCE") ? std::max(1, std::atoi(std::getenv("GLIDERS_NETEM_AT_ONCE"))) : 2;
+  const int half_time = std::getenv("GLIDERS_NETEM_HALF_TIME") ? std::clamp(std::atoi(std::getenv("GLIDERS_NETEM_HALF_TIME")), 5, 300) : 30;
   const bool helios = std::getenv("GLIDERS_NETEM_HELIOS") && std::string(std::getenv("GLIDERS_NETEM_HELIOS")) == "1";
   if (helios && !fs::exists(kHeliosStart)) GTEST_SKIP() << "no reference helios-base at " << kHeliosStart;
   // GLIDERS_NETEM_FIRST_ROUND=F: rounds F..F+N-1 (their seeds), to add rounds to a measurement.
@@ -298,12 +334,19 @@ TEST(NetemGames, KickRatioOverSeveralGames) {
   std::vector<std::pair<double, int>> all;
   for (int r = first; r < first + rounds; ++r)
     for (double p : {0.0, 0.2}) all.emplace_back(p, r);
-  std::vector<int> k0(rounds, -1), k2(rounds, -1);
+  std::vector<double> k0(static_cast<std::size_t>(rounds), -1), k2(static_cast<std::size_t>(rounds), -1);
+  const auto loadavg = [] {
+    const std::string l = e2e::read_text("/proc/loadavg");
+    return l.substr(0, l.find(' '));
+  };
+  std::printf("netem measurement: %d rounds from %d, half_time %d, %d games at once, load %s\n", rounds, first, half_time,
+              at_once, loadavg().c_str());
   for (std::size_t i = 0; i < all.size(); i += static_cast<std::size_t>(at_once)) {
     const std::vector<std::pair<double, int>> batch(all.begin() + static_cast<std::ptrdiff_t>(i),
                                                     all.begin() + static_cast<std::ptrdiff_t>(std::min(all.size(), i + at_once)));
     const auto t0 = Clock::now();
-    auto games = play_games(helios, t0, batch);
+    const std::string load_before = loadavg();
+    auto games = play_games(helios, t0, batch, half_time);
     for (std::size_t j = 0; j < games.size(); ++j) {
       const auto& g = *games[j];
       ASSERT_TRUE(g.server_end_s > 0) << "the server did not end in time\n" << e2e::read_text(g.tmp.path / "server.out");
@@ -316,28 +359,28 @@ TEST(NetemGames, KickRatioOverSeveralGames) {
       EXPECT_EQ(bad, "") << "p = " << g.loss << "\n" << e2e::read_text(g.tmp.path / "lossy.out");
       const auto k = g.kicks();
       (batch[j].first == 0.0 ? k0 : k2)[static_cast<std::size_t>(batch[j].second - first)] = k.first;
-      std::printf("netem round %d (server seed %d, proxy seed %d) p=%.1f: LOSSY kicks %d, DIRECT kicks %d\n", batch[j].second,
-                  g.server_seed, g.netem_seed, g.loss, k.first, k.second);
+      std::printf("netem round %d (server seed %d, proxy seed %d) p=%.1f: LOSSY kicks %d, DIRECT kicks %d (load %s..%s)\n",
+                  batch[j].second, g.server_seed, g.netem_seed, g.loss, k.first, k.second, load_before.c_str(),
+                  loadavg().c_str());
       std::fflush(stdout);
     }
   }
-  double s0 = 0, s2 = 0, rs = 0, rss = 0, rmin = 1e9, rmax = -1;
   for (int r = 0; r < rounds; ++r) {
     ASSERT_GT(k0[static_cast<std::size_t>(r)], 0) << "round " << r;
+    ASSERT_GE(k2[static_cast<std::size_t>(r)], 0) << "round " << r;
+  }
+  const auto st = netem_stats::paired_ratio(k0, k2);
+  double s0 = 0, s2 = 0;
+  for (int r = 0; r < rounds; ++r) {
     s0 += k0[static_cast<std::size_t>(r)];
     s2 += k2[static_cast<std::size_t>(r)];
-    const double ratio = static_cast<double>(k2[static_cast<std::size_t>(r)]) / k0[static_cast<std::size_t>(r)];
-    rs += ratio;
-    rss += ratio * ratio;
-    rmin = std::min(rmin, ratio);
-    rmax = std::max(rmax, ratio);
   }
-  const double mean_ratio = rs / rounds;
-  const double sd = rounds > 1 ? std::sqrt(std::max(0.0, (rss - rs * rs / rounds) / (rounds - 1))) : 0.0;
-  std::printf("netem %s over %d rounds: mean kicks p=0 %.1f, p=0.2 %.1f; ratio of the means %.0f%%; per round mean %.0f%% sd "
+  std::printf("netem %s over %d rounds (half_time %d): mean kicks p=0 %.1f, p=0.2 %.1f; pooled ratio %.0f%% (bootstrap 95%% "
+              "%.0f-%.0f%%, delta method %.0f-%.0f%%); mean of the per-round ratios %.0f%% (bootstrap 95%% %.0f-%.0f%%) sd "
               "%.0f%% min %.0f%% max %.0f%%\n",
-              helios ? "helios-base" : "gliders", rounds, s0 / rounds, s2 / rounds, 100.0 * s2 / s0, 100.0 * mean_ratio,
-              100.0 * sd, 100.0 * rmin, 100.0 * rmax);
+              helios ? "helios-base" : "gliders", rounds, half_time, s0 / rounds, s2 / rounds, 100 * st.pooled,
+              100 * st.pooled_lo, 100 * st.pooled_hi, 100 * st.delta_lo, 100 * st.delta_hi, 100 * st.mean_ratio,
+              100 * st.mean_ratio_lo, 100 * st.mean_ratio_hi, 100 * st.sd_ratio, 100 * st.min_ratio, 100 * st.max_ratio);
 }
 
 TEST(NetemGames, AStoppedAndRestartedServerEndsEveryClient) {

@@ -60,6 +60,11 @@ class CommandSet {
   /// The protocol text of all commands, body command first, without "(done)"; empty when
   /// nothing was commanded. Numbers are printed with at most 4 decimals and never as "-0".
   std::string render() const;
+  /// The commands that a copy may repeat (network faults, real time): those the server
+  /// executes at most once per cycle (the body command, turn_neck) or that set an absolute
+  /// value (change_view, pointto, attentionto). Not say (a second one would be heard twice)
+  /// nor change_focus (a relative change). Empty when none of them was commanded.
+  std::string render_repeatable() const;
 
  private:
   bool set_body(BodyCommand c, double a, double b);

@@ -15,7 +15,8 @@
 // after (bye), or when time_over was evidently lost: within 3 cycles of the regulation end the
 // server has been silent for `end_silence_ms`, or after it the clock stood for 10 sense_bodys
 // with play believed on. No cycle is predicted while the sense_bodys show the clock standing.
-// Faults are counted in FaultStats (also the world model's lost_commands()).
+// Against upstream loss the once-per-cycle commands are sent again in a datagram of their own
+// (rt_repeat). Faults are counted in FaultStats (also the world model's lost_commands()).
 #include <cstdint>
 #include <functional>
 #include <memory>
@@ -42,6 +43,14 @@ struct PlayerConfig {
   /// cycle's decision deadline (rt_deadline_ms after the cycle was due)
   int see_wait_ms = 20;
   int rt_max_predicted = 5;    ///< real-time: predicted cycles in a row at most
+  /// real-time: send the repeatable commands (CommandSet::render_repeatable) this many more
+  /// times, each in a datagram of its own, right after the cycle's commands: a datagram lost on
+  /// the way loses its cycle's dash or kick, and the server executes one body command per cycle
+  /// and ignores the copies of one that arrived. 0: off.
+  int rt_repeat = 1;
+  /// real-time: repeat only commands sent this soon after their cycle's sense_body came (or was
+  /// due): a copy of a later one could arrive in the next cycle and be executed there.
+  int rt_repeat_within_ms = 30;
   int end_silence_ms = 1000;   ///< after the regulation time: silence that ends the game
   /// datagrams without an init reply and without a see that shows who we are: give up
   int init_lost_after = 60;
@@ -69,6 +78,7 @@ struct FaultStats {
   std::int64_t late_sense_body = 0;   ///< sense_bodys that came after their cycle was predicted
   std::int64_t skipped_cycles = 0;    ///< cycles with no decision at all
   std::int64_t init_place_wrong = 0;  ///< a late init reply contradicted the identity read from the initial place
+  std::int64_t repeated = 0;          ///< copies of commands sent (rt_repeat)
 };
 
 class PlayerAgent : public Client {
