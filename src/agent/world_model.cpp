@@ -200,7 +200,6 @@ void WorldModel::set_play_mode(std::string_view mode_name) {
   GameMode m = parse_game_mode(mode_name, side_);
   if (m.type == PlayModeType::Other) return;  // cards and other announcements
   mode_cycle_ = time_.cycle;
-  set_play_spot_.reset();
   if (m.type == PlayModeType::AfterGoal) {
     // "goal_l_N": N is the scoring team's new score.
     const auto us = mode_name.rfind('_');
@@ -628,7 +627,7 @@ void WorldModel::update_see(const See& see) {
   update_ball_from_see(see);
   update_players_from_see(see);
   update_derived();
-  infer_mode_from_see(see);
+  infer_mode_from_see();
 }
 
 void WorldModel::update_derived() {

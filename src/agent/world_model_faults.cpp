@@ -122,10 +122,6 @@ bool ball_waits_for_the_taker(PlayModeType t) {
     default: return false;
   }
 }
-/// A set-play ball seen this much (m) beyond the errors from its spot was kicked (a bump by a
-/// player moves it far less), as seen from up to kSetPlaySpotSeeDist.
-constexpr double kSetPlayBallMoved = 2.0;
-constexpr double kSetPlaySpotSeeDist = 40.0;
 /// Stoppages: the clock stands still, then the referee names the restart.
 bool clock_stands(PlayModeType t) {
   switch (t) {
@@ -157,37 +153,14 @@ void WorldModel::infer_mode_from_sense_body(const SenseBody& sb) {
   }
 }
 
-void WorldModel::infer_mode_from_see(const See& see) {
-  if (sp_.synch_mode || !ball_waits_for_the_taker(mode_.type)) return;
+void WorldModel::infer_mode_from_see() {
+  // A kicked ball: fast, and seen close enough for its velocity to be reliable.
+  if (sp_.synch_mode || !ball_waits_for_the_taker(mode_.type) || ball_.vel_count != 0 || ball_.vel.r() < 0.8 ||
+      ball_.dist_from_self > 30.0)
+    return;
   // A goal kick stays on while the ball rolls inside the penalty area.
   if (mode_.type == PlayModeType::GoalKick && std::fabs(ball_.pos.x) > 52.5 - 16.5 - 1.0 && std::fabs(ball_.pos.y) < 20.16 + 1.0)
     return;
-  // A kicked ball: fast, and seen close enough for its velocity to be reliable.
-  bool kicked = ball_.vel_count == 0 && ball_.vel.r() >= 0.8 && ball_.dist_from_self <= 30.0;
-  // Or the ball away from where it was first seen at rest in this set play: a slow kick (a
-  // goalie's short free kick), or one whose fast cycles were not seen (sees lost).
-  if (!kicked && mode_.type == PlayModeType::KickOff && !set_play_spot_) {
-    set_play_spot_ = Vec2{};  // the referee put it on the centre spot
-    set_play_spot_error_ = 0.0;
-  }
-  // Not a free kick in a penalty area: the goalie who caught the ball may move with it.
-  const auto in_a_penalty_area = [](Vec2 p) { return std::fabs(p.x) > 52.5 - 16.5 - 1.0 && std::fabs(p.y) < 20.16 + 1.0; };
-  const bool goalie_may_carry = mode_.type == PlayModeType::FreeKick && in_a_penalty_area(ball_.pos);
-  if (!kicked && !goalie_may_carry && see.ball && see.ball->dist <= kSetPlaySpotSeeDist) {
-    const Vec2 seen = self_.pos + Vec2::polar(see.ball->dist, self_.face() + see.ball->dir);
-    // quantised distance (about 5%), 1-degree directions and the own localisation
-    const double error = 0.07 * see.ball->dist + self_.pos_error;
-    if (!set_play_spot_) {
-      // Not in the cycle the mode began in: that see may show the ball before the referee placed it.
-      if (time_.cycle > mode_cycle_) {
-        set_play_spot_ = seen;
-        set_play_spot_error_ = error;
-      }
-    } else if (seen.dist(*set_play_spot_) > kSetPlayBallMoved + error + set_play_spot_error_) {
-      kicked = true;
-    }
-  }
-  if (!kicked) return;
   set_play_mode("play_on");
   ++inferred_modes_;
 }

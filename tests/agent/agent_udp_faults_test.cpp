@@ -426,49 +426,6 @@ TEST(PlayerFaults, InfersAPlayOnWhoseRefereeMessageWasLost) {
   EXPECT_EQ(p.agent.world().inferred_modes(), 1);
 }
 
-// A slow kick (or one whose fast cycles were not seen) gives no fast ball: the ball seen away
-// from where it lay at the set play's start says that it was taken.
-TEST(PlayerFaults, InfersAPlayOnFromASetPlayBallSeenAwayFromItsSpot) {
-  Playing p;  // play_on, cycle 1
-  p.agent.on_datagram("(hear 1 referee kick_in_l)", p.out);
-  p.agent.on_datagram(sense(2), p.out);
-  p.agent.on_datagram("(see 2 ((f c) 10 0) ((l r) 40 10) ((b) 8 0))", p.out);  // at rest: its spot
-  EXPECT_EQ(p.agent.world().game_mode().type, PlayModeType::KickIn);
-  p.agent.on_datagram(sense(3), p.out);
-  p.agent.on_datagram("(see 3 ((f c) 10 0) ((l r) 40 10) ((b) 8.6 4))", p.out);  // 0.8 m: a bump, or the errors
-  EXPECT_EQ(p.agent.world().game_mode().type, PlayModeType::KickIn);
-  p.agent.on_datagram(sense(4), p.out);
-  p.agent.on_datagram("(see 4 ((f c) 10 0) ((l r) 40 10) ((b) 3.5 0))", p.out);  // 4.5 m away, no velocity seen
-  EXPECT_EQ(p.agent.world().game_mode().type, PlayModeType::PlayOn);
-  EXPECT_EQ(p.agent.world().inferred_modes(), 1);
-  // The kick-off's spot is the centre: the ball seen 5 m from it was kicked.
-  p.agent.on_datagram("(hear 5 referee kick_off_r)", p.out);
-  p.agent.on_datagram(sense(5), p.out);
-  p.agent.on_datagram("(see 5 ((f c) 10 0) ((l r) 40 10) ((b) 8 0))", p.out);
-  EXPECT_EQ(p.agent.world().game_mode().type, PlayModeType::KickOff);
-  p.agent.on_datagram(sense(6), p.out);
-  p.agent.on_datagram("(see 6 ((f c) 10 0) ((l r) 40 10) ((b) 5 0))", p.out);
-  EXPECT_EQ(p.agent.world().game_mode().type, PlayModeType::PlayOn);
-  EXPECT_EQ(p.agent.world().inferred_modes(), 2);
-}
-
-// The goalie who caught the ball moves with it in his free kick: the ball away from where it
-// was caught is no kick.
-TEST(PlayerFaults, AGoalieCarryingTheBallInHisFreeKickIsNoKick) {
-  Playing p;
-  p.agent.on_datagram("(hear 1 referee free_kick_l)", p.out);
-  // Self at (-45, 0) facing our goal line: the ball 2 m ahead (caught), then at (-40, -10).
-  const std::string flags = "((f l t) 34.8 78) ((f l b) 34.8 -78) ((f g l t) 10.3 43) ((f g l b) 10.3 -43) ((l l) 7.5 90)";
-  p.agent.on_datagram(sense(2), p.out);
-  p.agent.on_datagram("(see 2 " + flags + " ((b) 2 0))", p.out);
-  ASSERT_LT(p.agent.world().self().pos.x, -30.0);
-  EXPECT_EQ(p.agent.world().game_mode().type, PlayModeType::FreeKick);
-  p.agent.on_datagram(sense(3), p.out);
-  p.agent.on_datagram("(see 3 " + flags + " ((b) 11.2 117))", p.out);  // moved with the goalie, inside the area
-  EXPECT_EQ(p.agent.world().game_mode().type, PlayModeType::FreeKick);
-  EXPECT_EQ(p.agent.world().inferred_modes(), 0);
-}
-
 TEST(PlayerFaults, InfersTheRestartOfAStoppageWhoseClockRunsAgain) {
   Playing p;
   p.agent.on_datagram("(hear 1 referee goal_r_1)", p.out);

@@ -247,8 +247,8 @@ class WorldModel {
   /// Every command sent (counted as lost_commands() counts), for the share that was lost.
   const LostCommands& sent_commands() const { return sent_total_; }
   /// Real time only: play modes inferred because their referee message was evidently lost: a
-  /// kick-off whose clock runs, a set play whose ball is seen moving fast or away from its
-  /// spot, a stoppage whose clock runs again. A referee message that does arrive always wins.
+  /// kick-off whose clock runs, a set play whose ball is seen moving fast, a stoppage whose
+  /// clock runs again. A referee message that does arrive always wins.
   int inferred_modes() const { return inferred_modes_; }
 
   /// For tests and diagnostics: the localisation of the last see (team frame), if any.
@@ -269,7 +269,7 @@ class WorldModel {
   void note_sent(const CommandSet& c);
   /// The play-mode inferences (faults) from a sense_body (before its counters are taken) / a see.
   void infer_mode_from_sense_body(const SenseBody& sb);
-  void infer_mode_from_see(const See& see);
+  void infer_mode_from_see();
 
   ServerParams sp_;
   PlayerParams pp_;
@@ -311,8 +311,6 @@ class WorldModel {
   LostCommands sent_total_;
   int inferred_modes_ = 0;
   int mode_cycle_ = 0;  ///< the cycle in which the current play mode began
-  std::optional<Vec2> set_play_spot_;  ///< where the current set play's ball was first seen at rest
-  double set_play_spot_error_ = 0.0;
   int predicted_time_ = -1;
   SelfState self_before_prediction_;
   std::optional<double> turn_before_prediction_;
