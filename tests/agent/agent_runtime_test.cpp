@@ -82,8 +82,11 @@ TEST(PlayerAgentTest, RealTimeDecidesAfterSeeOrWhenNoSeeIsDueOrAtTheDeadline) {
   EXPECT_EQ(n, 0);
   a.on_datagram("(see 1 ((f c) 10 0) ((l r) 40 10))", out);
   EXPECT_EQ(n, 1);
-  ASSERT_EQ(out.size(), 1u);
+  // the commands, then their once-per-cycle part again (rt_repeat, against a lost datagram)
+  ASSERT_EQ(out.size(), 2u);
   EXPECT_FALSE(out[0].ends_with("(done)"));
+  EXPECT_TRUE(out[0].starts_with(out[1])) << out[0] << " / " << out[1];
+  EXPECT_EQ(out[1].find("(say"), std::string::npos) << out[1];
   // cycle 2: normal view sees every 2nd cycle -> decide right at the sense_body
   out.clear();
   a.on_tick(200, out);
