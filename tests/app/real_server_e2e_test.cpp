@@ -29,6 +29,7 @@
 #include "gliders/log/rcg.h"
 #include "reference_support.h"
 #include "binary_monitor_support.h"
+#include "udp_probe.h"
 #include "udp_proxy.h"
 
 namespace fs = std::filesystem;
@@ -225,48 +226,16 @@ TEST(RealServerE2E, HeliosBaseAgainstGlidersOnOurServer) {
 
 namespace {
 
-// A bare UDP client of the rcssserver protocol: the first datagram goes to the given port, later
-// ones to wherever the server answered from.
-class ProbeClient {
- public:
-  explicit ProbeClient(int port) : fd_(::socket(AF_INET, SOCK_DGRAM, 0)) {
-    to_.sin_family = AF_INET;
-    to_.sin_port = htons(static_cast<std::uint16_t>(port));
-    to_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  }
-  ~ProbeClient() { ::close(fd_); }
-  ProbeClient(const ProbeClient&) = delete;
-  ProbeClient& operator=(const ProbeClient&) = delete;
-  void send(const std::string& text) {
-    const std::string d = text + '\0';
-    ::sendto(fd_, d.data(), d.size(), 0, reinterpret_cast<const sockaddr*>(&to_), sizeof to_);
-  }
-  /// Every datagram that arrives within `ms` (trailing NULs stripped), minus the periodic ones.
-  std::vector<std::string> replies(int ms) {
-    std::vector<std::string> out;
-    const auto end = std::chrono::steady_clock::now() + std::chrono::milliseconds(ms);
-    char buf[65536];
-    while (std::chrono::steady_clock::now() < end) {
-      pollfd p{fd_, POLLIN, 0};
-      if (::poll(&p, 1, 20) <= 0) continue;
-      sockaddr_in from{};
-      socklen_t len = sizeof from;
-      const ssize_t n = ::recvfrom(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &len);
-      if (n <= 0) continue;
-      to_ = from;
-      std::string t(buf, static_cast<std::size_t>(n));
-      while (!t.empty() && t.back() == '\0') t.pop_back();
-      for (const char* periodic : {"(see_global", "(hear", "(player_type", "(server_param", "(player_param",
-                                   "(sense_body", "(see ", "(change_player_type", "(clang", "(ok clang"})
-        if (t.rfind(periodic, 0) == 0) t.clear();
-      if (!t.empty()) out.push_back(t);
-    }
-    return out;
-  }
+// The messages every client gets without asking: not replies to what a test sent.
+const std::initializer_list<const char*> kPeriodic = {"(see_global", "(hear", "(player_type", "(server_param",
+                                                      "(player_param", "(sense_body", "(see ",
+                                                      "(change_player_type", "(clang", "(ok clang"};
 
- private:
-  int fd_;
-  sockaddr_in to_{};
+/// A probe whose replies() leaves out the periodic messages.
+class ProbeClient : public gliders::server::testing::UdpProbe {
+ public:
+  using UdpProbe::UdpProbe;
+  std::vector<std::string> replies(int ms) { return UdpProbe::replies(ms, kPeriodic); }
 };
 
 // The replies of a server on `port` to an online coach's multi-command datagrams (a player of

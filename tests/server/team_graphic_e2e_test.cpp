@@ -23,6 +23,7 @@
 #include <thread>
 
 #include "gliders/server/udp.h"
+#include "udp_probe.h"
 #include "udp_test_support.h"
 
 namespace gliders::server {
@@ -34,44 +35,7 @@ namespace net = boost::asio;
 using tcp = net::ip::tcp;
 using Clock = std::chrono::steady_clock;
 
-/// A UDP client: the first datagram to `port`, later ones to wherever the server answered from.
-class Udp {
- public:
-  explicit Udp(int port) : fd_(::socket(AF_INET, SOCK_DGRAM, 0)) {
-    to_.sin_family = AF_INET;
-    to_.sin_port = htons(static_cast<std::uint16_t>(port));
-    to_.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  }
-  ~Udp() { ::close(fd_); }
-  Udp(const Udp&) = delete;
-  Udp& operator=(const Udp&) = delete;
-  void send(const std::string& text) {
-    const std::string d = text + '\0';
-    ::sendto(fd_, d.data(), d.size(), 0, reinterpret_cast<const sockaddr*>(&to_), sizeof to_);
-  }
-  /// The first datagram (NULs stripped) that starts with `prefix`, within `wait`.
-  std::optional<std::string> wait_for(const std::string& prefix, std::chrono::milliseconds wait) {
-    const auto end = Clock::now() + wait;
-    char buf[65536];
-    while (Clock::now() < end) {
-      pollfd p{fd_, POLLIN, 0};
-      if (::poll(&p, 1, 20) <= 0) continue;
-      sockaddr_in from{};
-      socklen_t len = sizeof from;
-      const ssize_t n = ::recvfrom(fd_, buf, sizeof buf, 0, reinterpret_cast<sockaddr*>(&from), &len);
-      if (n <= 0) continue;
-      to_ = from;
-      std::string t(buf, static_cast<std::size_t>(n));
-      while (!t.empty() && t.back() == '\0') t.pop_back();
-      if (t.rfind(prefix, 0) == 0) return t;
-    }
-    return std::nullopt;
-  }
-
- private:
-  int fd_;
-  sockaddr_in to_{};
-};
+using Udp = testing::UdpProbe;
 
 struct WsMonitor {
   net::io_context io;
