@@ -89,10 +89,15 @@ double mean_left_x(const std::string& rcg) {
 
 const std::vector<std::string> kShort = {"server::half_time=8", "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false"};
 
-std::vector<std::string> match_args(const fs::path& out, std::vector<std::string> extra) {
+// Long enough that the shape, not one attack, decides where the players stand relative to the
+// ball (the chaser and the blocker leave their formation spots).
+const std::vector<std::string> kShape = {"server::half_time=30", "server::nr_extra_halfs=0", "server::penalty_shoot_outs=false"};
+
+std::vector<std::string> match_args(const fs::path& out, std::vector<std::string> extra,
+                                    const std::vector<std::string>& length = kShort) {
   std::vector<std::string> a = {"match", "--left", "base", "--right", "base", "--seed", "5", "--threads", "1", "--out", out.string()};
   a.insert(a.end(), extra.begin(), extra.end());
-  a.insert(a.end(), kShort.begin(), kShort.end());
+  a.insert(a.end(), length.begin(), length.end());
   return a;
 }
 
@@ -100,9 +105,9 @@ TEST(MatchFormations, AMovedFormationMovesTheTeam) {
   TempDir tmp("match-formations");
   shifted_copy(tmp.path / "same", 0.0);
   shifted_copy(tmp.path / "forward", 8.0);
-  const Outcome same = gliders(match_args(tmp.path / "a", {"--formations", (tmp.path / "same").string()}), tmp.path / "a.out");
+  const Outcome same = gliders(match_args(tmp.path / "a", {"--formations", (tmp.path / "same").string()}, kShape), tmp.path / "a.out");
   ASSERT_EQ(same.status, 0) << same.out;
-  const Outcome fwd = gliders(match_args(tmp.path / "b", {"--formations", (tmp.path / "forward").string()}), tmp.path / "b.out");
+  const Outcome fwd = gliders(match_args(tmp.path / "b", {"--formations", (tmp.path / "forward").string()}, kShape), tmp.path / "b.out");
   ASSERT_EQ(fwd.status, 0) << fwd.out;
   // The left team plays as base_f (the right one is base with the built-in formations).
   EXPECT_NE(same.out.find("base_f "), std::string::npos) << same.out;

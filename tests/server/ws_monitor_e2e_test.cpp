@@ -186,7 +186,9 @@ TEST(WsMonitorE2E, RefusesOtherPathsOriginsAndPlayers) {
 }
 
 TEST(WsMonitorE2E, ASlowBrowserLosesFramesNotTheServer) {
-  RunningServer s(ws_config(15, true));  // 300 cycles in all, as fast as it goes
+  // 800 cycles in all, as fast as it goes: its shows (about 300 KB without players) must be
+  // well over what the kernel's buffers and the 64 KB queue take, or nothing needs dropping
+  RunningServer s(ws_config(40, true));
   ASSERT_TRUE(s.start());
   const int port = s.srv.ports().ws;
   WsClient slow;
@@ -265,7 +267,7 @@ TEST(WsMonitorE2E, BatchedConnectionGetsTheMessagesJoined) {
 }
 
 TEST(WsMonitorE2E, ASlowBatchedBrowserLosesFramesNotTheServer) {
-  RunningServer s(ws_config(15, true));
+  RunningServer s(ws_config(40, true));  // as above
   ASSERT_TRUE(s.start());
   const int port = s.srv.ports().ws;
   WsClient slow;
