@@ -95,8 +95,9 @@ std::optional<ShotSave> shot_save_point(const Scene& s) {
     if (!best || q.dist(s.self.pos) < best->point.dist(s.self.pos)) best = ShotSave{q, n, r, false};
   }
   if (!best) {
-    // in the goal area already past every point: the line itself
-    const Vec2 q = path[line_step - 1];
+    // no path point in our area before the line (it crosses next step, or from outside the
+    // area): where the ball is now
+    const Vec2 q = line_step > 1 ? path[line_step - 1] : s.ball.pos;
     best = ShotSave{q, line_step - 1, 0, false};
   }
   return best;

@@ -304,6 +304,15 @@ TEST(GoalieSave, CatchesShotsHeCanReach) {
   EXPECT_FALSE(goalie_stops({-49.5, 1.0}, 0.0, {-41.0, 0.0}, Vec2{-11.5, -5.0}.with_length(2.8)));
 }
 
+TEST(GoalieSave, ABallOnTheLineNextStepKeepsHimAtTheGoal) {
+  Scene s = make_scene({-51.0, 1.0}, 90.0, {-51.8, 2.0}, {-1.5, 0.0});
+  s.self.goalie = true;
+  const auto save = shot_save_point(s);
+  ASSERT_TRUE(save.has_value());
+  EXPECT_FALSE(save->reachable);
+  EXPECT_LT(save->point.dist(s.ball.pos), 1e-9);  // not some default point up the field
+}
+
 TEST(GoalieSave, StandsAcrossTheBallsLineAtHisPosition) {
   BaseBrain b;
   Scene s = make_scene({-49.0, 0.0}, 180.0, {-30.0, 0.0});
