@@ -4,10 +4,11 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
-#include <deque>
 #include <fstream>
 #include <mutex>
 #include <thread>
+
+#include "fanout.h"
 
 namespace gliders::view {
 
@@ -69,39 +70,19 @@ struct DecisionTail::Impl {
   DecisionTailOptions opt;
   std::thread thread;
   std::atomic<bool> stopping{false};
-  std::atomic<std::uint64_t> lines{0}, dropped{0};
-  mutable std::mutex mutex;
+  std::atomic<std::uint64_t> lines{0};
+  std::mutex mutex;  // the polling thread's sleep
   std::condition_variable wake;
-  std::vector<std::weak_ptr<Subscriber>> subscribers;
-  std::deque<std::string> backlog;
+  Fanout<Subscriber> fan;
 
-  explicit Impl(DecisionTailOptions o) : opt(std::move(o)) {}
-
-  void publish(std::vector<std::string> got) {
-    std::lock_guard<std::mutex> lock(mutex);
-    for (std::string& line : got) {
-      for (auto it = subscribers.begin(); it != subscribers.end();) {
-        auto s = it->lock();
-        if (!s) {
-          it = subscribers.erase(it);
-          continue;
-        }
-        if (s->queue.size() >= opt.max_queued) dropped.fetch_add(1);
-        else s->queue.push_back(line);
-        ++it;
-      }
-      backlog.push_back(std::move(line));
-      if (backlog.size() > opt.backlog) backlog.pop_front();
-    }
-    wake.notify_all();
-  }
+  explicit Impl(DecisionTailOptions o) : opt(std::move(o)), fan(opt.max_queued, opt.backlog) {}
 
   void run() {
     JsonlFollower follower(opt.dir, opt.first_read_max);
     while (!stopping.load()) {
       auto got = follower.poll();
       lines.fetch_add(got.size());
-      if (!got.empty()) publish(std::move(got));
+      if (!got.empty()) fan.publish(std::move(got), true, Fanout<Subscriber>::Keep::Append);
       std::unique_lock<std::mutex> lock(mutex);
       wake.wait_for(lock, opt.poll, [&] { return stopping.load(); });
     }
@@ -127,28 +108,18 @@ void DecisionTail::stop() {
     std::lock_guard<std::mutex> lock(I.mutex);
     I.wake.notify_all();
   }
+  I.fan.close();
   if (I.thread.joinable()) I.thread.join();
 }
 
 bool DecisionTail::stopped() const { return impl_->stopping.load(); }
 
-std::shared_ptr<DecisionTail::Subscriber> DecisionTail::subscribe() {
-  auto s = std::make_shared<Subscriber>();
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  s->queue.assign(impl_->backlog.begin(), impl_->backlog.end());
-  impl_->subscribers.push_back(s);
-  return s;
-}
+std::shared_ptr<DecisionTail::Subscriber> DecisionTail::subscribe() { return impl_->fan.subscribe(); }
 
 std::vector<std::string> DecisionTail::next(Subscriber& s, std::chrono::milliseconds wait) {
-  Impl& I = *impl_;
-  std::unique_lock<std::mutex> lock(I.mutex);
-  I.wake.wait_for(lock, wait, [&] { return !s.queue.empty() || I.stopping.load(); });
-  std::vector<std::string> out(std::make_move_iterator(s.queue.begin()), std::make_move_iterator(s.queue.end()));
-  s.queue.clear();
-  return out;
+  return impl_->fan.next(s, wait);
 }
 
-DecisionTail::Counts DecisionTail::counts() const { return {impl_->lines.load(), impl_->dropped.load()}; }
+DecisionTail::Counts DecisionTail::counts() const { return {impl_->lines.load(), impl_->fan.dropped()}; }
 
 }  // namespace gliders::view

@@ -7,8 +7,8 @@
 
 #include <asio.hpp>
 #include <atomic>
-#include <condition_variable>
 #include <deque>
+#include <limits>
 #include <mutex>
 #include <nlohmann/json.hpp>
 #include <thread>
@@ -17,6 +17,7 @@
 #include "gliders/core/sexp.h"
 #include "gliders/log/monitor_json.h"
 #include "gliders/log/rcg.h"
+#include "fanout.h"
 
 namespace gliders::view {
 
@@ -104,35 +105,24 @@ struct LiveRelay::Impl {
   udp::endpoint server_reply;   // the monitor's own port on the server, once it answered
   std::thread thread;
   std::atomic<bool> stopping{false};
-  std::atomic<std::uint64_t> received{0}, dropped{0};
+  std::atomic<std::uint64_t> received{0};
   std::atomic<bool> connected{false};
 
-  mutable std::mutex mutex;
-  std::condition_variable wake;
-  std::vector<std::weak_ptr<Subscriber>> subscribers;
-  std::vector<std::string> init;  // server_param, player_param, player_types of this connection
+  std::mutex mutex;  // commands
   std::deque<std::string> commands;
+  // server_param, player_param and the player types of this connection are kept for later browsers
+  Fanout<Subscriber> fan;
   ShowCounter shows;  // monitor thread only
 
-  explicit Impl(LiveRelayOptions o) : opt(std::move(o)) {}
+  explicit Impl(LiveRelayOptions o) : opt(std::move(o)), fan(opt.max_queued, std::numeric_limits<std::size_t>::max()) {}
 
   void publish(std::string msg) {
-    std::lock_guard<std::mutex> lock(mutex);
-    if (msg.starts_with("{\"server_param\"")) init.clear();
-    if (msg.starts_with("{\"server_param\"") || msg.starts_with("{\"player_param\"") || msg.starts_with("{\"player_type\""))
-      init.push_back(msg);
+    using Keep = Fanout<Subscriber>::Keep;
+    const Keep keep = msg.starts_with("{\"server_param\"") ? Keep::Restart
+                      : msg.starts_with("{\"player_param\"") || msg.starts_with("{\"player_type\"") ? Keep::Append
+                                                                                                    : Keep::No;
     const bool show = is_show(msg);
-    for (auto it = subscribers.begin(); it != subscribers.end();) {
-      auto s = it->lock();
-      if (!s) {
-        it = subscribers.erase(it);
-        continue;
-      }
-      if (show && s->queue.size() >= opt.max_queued) dropped.fetch_add(1);
-      else s->queue.push_back(msg);
-      ++it;
-    }
-    wake.notify_all();
+    fan.publish(std::move(msg), show, keep);
   }
 
   void send_to(const udp::endpoint& to, std::string text) {
@@ -205,27 +195,15 @@ void LiveRelay::stop() {
     I.thread.join();
     if (I.connected) I.send_to(I.server_reply, "(dispbye)");
   }
-  std::lock_guard<std::mutex> lock(I.mutex);
-  I.wake.notify_all();
+  I.fan.close();
 }
 
 bool LiveRelay::stopped() const { return impl_->stopping.load(); }
 
-std::shared_ptr<LiveRelay::Subscriber> LiveRelay::subscribe() {
-  auto s = std::make_shared<Subscriber>();
-  std::lock_guard<std::mutex> lock(impl_->mutex);
-  for (const auto& m : impl_->init) s->queue.push_back(m);
-  impl_->subscribers.push_back(s);
-  return s;
-}
+std::shared_ptr<LiveRelay::Subscriber> LiveRelay::subscribe() { return impl_->fan.subscribe(); }
 
 std::vector<std::string> LiveRelay::next(Subscriber& s, std::chrono::milliseconds wait) {
-  Impl& I = *impl_;
-  std::unique_lock<std::mutex> lock(I.mutex);
-  I.wake.wait_for(lock, wait, [&] { return !s.queue.empty() || I.stopping.load(); });
-  std::vector<std::string> out(std::make_move_iterator(s.queue.begin()), std::make_move_iterator(s.queue.end()));
-  s.queue.clear();
-  return out;
+  return impl_->fan.next(s, wait);
 }
 
 bool LiveRelay::command(const std::string& text) {
@@ -239,7 +217,7 @@ bool LiveRelay::command(const std::string& text) {
 }
 
 LiveRelay::Counts LiveRelay::counts() const {
-  return {impl_->received.load(), impl_->dropped.load(), impl_->connected.load()};
+  return {impl_->received.load(), impl_->fan.dropped(), impl_->connected.load()};
 }
 
 }  // namespace gliders::view
