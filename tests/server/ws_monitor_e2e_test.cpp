@@ -185,22 +185,25 @@ TEST(WsMonitorE2E, RefusesOtherPathsOriginsAndPlayers) {
   EXPECT_TRUE(c.read().starts_with("(server_param "));
 }
 
-TEST(WsMonitorE2E, ASlowBrowserLosesFramesNotTheServer) {
-  // 800 cycles in all, as fast as it goes: its shows (about 300 KB without players) must be
-  // well over what the kernel's buffers and the 64 KB queue take, or nothing needs dropping
+// A browser that connects (with `subprotocol`) and never reads again: the game must still reach
+// its end, and the server drops shows for it. 800 cycles in all, as fast as it goes: its shows
+// (about 300 KB without players) must be well over what the kernel's buffers and the 64 KB queue
+// take, or nothing needs dropping.
+void slow_browser_loses_frames_not_the_server(const std::string& subprotocol) {
   RunningServer s(ws_config(40, true));
   ASSERT_TRUE(s.start());
   const int port = s.srv.ports().ws;
   WsClient slow;
-  ASSERT_FALSE(slow.connect(port, "/monitor", "", 4096));
+  ASSERT_FALSE(slow.connect(port, "/monitor", "", 4096, subprotocol));
   slow.write("(dispinit version -1)");
-  // It never reads again; the game must still reach its end.
   const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
   while (!s.srv.stadium().finished() && std::chrono::steady_clock::now() < deadline)
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   EXPECT_TRUE(s.srv.stadium().finished()) << "the server was held up by a monitor that does not read";
   EXPECT_GT(s.srv.ws_dropped_shows(), 0u);
 }
+
+TEST(WsMonitorE2E, ASlowBrowserLosesFramesNotTheServer) { slow_browser_loses_frames_not_the_server(""); }
 
 // Our player's framing: the messages of the plain protocol, in order, several to a WebSocket
 // message when the game runs fast; a plain monitor on the same server gets them one by one.
@@ -267,17 +270,7 @@ TEST(WsMonitorE2E, BatchedConnectionGetsTheMessagesJoined) {
 }
 
 TEST(WsMonitorE2E, ASlowBatchedBrowserLosesFramesNotTheServer) {
-  RunningServer s(ws_config(40, true));  // as above
-  ASSERT_TRUE(s.start());
-  const int port = s.srv.ports().ws;
-  WsClient slow;
-  ASSERT_FALSE(slow.connect(port, "/monitor", "", 4096, "gliders.batch.v1"));
-  slow.write("(dispinit version -1)");
-  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-  while (!s.srv.stadium().finished() && std::chrono::steady_clock::now() < deadline)
-    std::this_thread::sleep_for(std::chrono::milliseconds(20));
-  EXPECT_TRUE(s.srv.stadium().finished()) << "the server was held up by a monitor that does not read";
-  EXPECT_GT(s.srv.ws_dropped_shows(), 0u);
+  slow_browser_loses_frames_not_the_server("gliders.batch.v1");
 }
 
 }  // namespace
