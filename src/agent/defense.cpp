@@ -10,14 +10,6 @@ namespace {
 const Vec2 kOurGoal{-kPitchHalfLength, 0.0};
 }  // namespace
 
-Vec2 dribbler_position(Vec2 start_point, int start, int t, const BlockDef& def) {
-  const int run = std::max(0, t - start);
-  const double to_goal = start_point.dist(kOurGoal);
-  const double d = std::min(to_goal, def.dribble_speed * run);
-  if (to_goal < 1e-6) return start_point;
-  return start_point + (kOurGoal - start_point) * (d / to_goal);
-}
-
 Vec2 dribbler_position(Vec2 start_point, Vec2 dir, int start, int t, const BlockDef& def) {
   const int run = std::max(0, t - start);
   Vec2 p = start_point + dir * (def.dribble_speed * run);

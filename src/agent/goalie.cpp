@@ -124,7 +124,7 @@ std::optional<Act> goalie_stance(const Scene& s) {
   const double want = std::fabs(normalize_deg(left - s.self.body)) <= std::fabs(normalize_deg(right - s.self.body)) ? left : right;
   const double angle = normalize_deg(want - s.self.body);
   if (std::fabs(angle) <= 15.0) return std::nullopt;
-  const double m = angle * (1.0 + s.self_type.inertia_moment * s.self.vel.r());
+  const double m = turn_moment_for(s.self_type, angle, s.self.vel.r());
   return Act::turn(std::clamp(m, s.sp.minmoment, s.sp.maxmoment));
 }
 

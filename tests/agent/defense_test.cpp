@@ -61,8 +61,9 @@ TEST(Stamina, BeatenDefenderSprintsAndEmptyCapacitySpendsTheRest) {
 // ---- block ----
 TEST(Block, DribblerWayLeadsToOurGoal) {
   const Vec2 start{-20, 10};
-  EXPECT_EQ(dribbler_position(start, 2, 2), start);
-  const Vec2 q = dribbler_position(start, 2, 12);
+  const Vec2 dir = dribble_direction(make_scene({-30, 0}, 0.0, start), start);  // a ball at rest
+  EXPECT_EQ(dribbler_position(start, dir, 2, 2), start);
+  const Vec2 q = dribbler_position(start, dir, 2, 12);
   EXPECT_NEAR(q.dist(start), 10 * DefaultBlockDef().dribble_speed, 1e-9);
   EXPECT_LT(q.dist({-52.5, 0}), start.dist({-52.5, 0}));
 }

@@ -34,10 +34,9 @@ struct BlockPlan {
   int blocker = 0;   ///< unum of our player who blocks first (self possibly)
 };
 
-/// The dribbler's position after `t` steps: from where he controls the ball, straight for the
-/// centre of our goal at the dribble speed (his first `start` steps spent reaching the ball).
-Vec2 dribbler_position(Vec2 start_point, int start, int t, const BlockDef& def = DefaultBlockDef());
-/// The same along `dir` (a unit vector), kept on the pitch.
+/// The dribbler's position after `t` steps: from where he controls the ball, along `dir` (a unit
+/// vector, dribble_direction) at the dribble speed, kept on the pitch (his first `start` steps
+/// spent reaching the ball).
 Vec2 dribbler_position(Vec2 start_point, Vec2 dir, int start, int t, const BlockDef& def = DefaultBlockDef());
 /// The direction of his way from `start`: the line to our goal, turned towards the direction
 /// the ball moves in when it moves fast enough (a dribble kicked ahead of him) and not away
